@@ -1,0 +1,1 @@
+era_add_library(caseSetup DEPS era::particles era::core)

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   A directory written under a temporary name and renamed into place only when complete, so an
+///   interrupted run never leaves a half-written time directory that a restart would read
+///   (and never destroys a complete one it replaces before the new one is complete).
+///
+///   Temporary names start with '.' and end with ".writing" (`.0.005.writing`); `CaseLayout`
+///   never lists them. `commit()` fsyncs nothing heroic but renames atomically: an existing
+///   target is first renamed aside, the new one renamed in, then the old one removed.
+///
+/// Usage
+///   AtomicDirectory dir(caseDir / "0.005");
+///   writeParticleFields(dir.path(), store, options);   // write into dir.path()
+///   dir.commit();                                       // without commit, the destructor removes it
+
+#include <filesystem>
+
+namespace era {
+
+class AtomicDirectory {
+public:
+    explicit AtomicDirectory(const std::filesystem::path& target);
+    ~AtomicDirectory();
+    AtomicDirectory(const AtomicDirectory&) = delete;
+    AtomicDirectory& operator=(const AtomicDirectory&) = delete;
+
+    /// Where to write now (the temporary directory).
+    const std::filesystem::path& path() const { return temporary_; }
+    const std::filesystem::path& target() const { return target_; }
+    void commit();
+
+    /// Write `content` to `file` atomically (temporary file in the same directory, then rename).
+    static void writeFile(const std::filesystem::path& file, const std::string& content);
+
+private:
+    std::filesystem::path target_;
+    std::filesystem::path temporary_;
+    bool committed_ = false;
+};
+
+}  // namespace era

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   Particle fields in a time directory, one FoamFile-headed list per field and set:
+///
+///       <time>/particles/particleSets          dictionary: dimension, sets in order, fields
+///       <time>/particles/<set>/x               vectorField (always 3 components on disk)
+///       <time>/particles/<set>/rho             scalarField
+///       <time>/particles/<set>/id              labelField
+///       <time>/particles/<set>/S               tensorField (9 components on disk)
+///
+///   `particleSets` makes the directory self-describing:
+///
+///       dimension   2;
+///       geometry    planar;                  // planar | axisymmetric (2D only); optional
+///       sets
+///       {
+///           liner  { material copper; size 1200; }
+///           plate  { material steel4340; size 800; }
+///       }
+///       fields
+///       {
+///           x   { type vector; dimensions [0 1 0 0 0 0 0]; }
+///           rho { type scalar; dimensions [1 -3 0 0 0 0 0]; }
+///       }
+///
+///   Body format: ascii (OpenFOAM layout: count, '(', one value per line, ')') or binary (count and
+///   parentheses in ascii, raw little-endian doubles / int32 labels between, header
+///   `arch "LSB;label=32;scalar=64"`). The reader accepts both, with or without a count, checks
+///   the count against the set size and the `class` against the field type, and reports a
+///   truncated or garbled file with its path and line.
+
+#include "core/Dictionary.hpp"
+#include "particles/ParticleStore.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace era {
+
+enum class WriteFormat { ascii, binary };
+
+struct FieldWriteOptions {
+    WriteFormat format = WriteFormat::binary;
+    int precision = 8;  ///< significant digits in ascii
+    std::string location;  ///< header location, e.g. "0.001" (the time name)
+};
+
+/// What `particleSets` says, read without touching a store.
+struct ParticleSetsInfo {
+    int dimension = 0;
+    std::string geometry;  ///< empty, "planar" or "axisymmetric"
+    std::vector<ParticleSet> sets;  ///< begin/end filled in file order
+    std::vector<FieldInfo> fields;
+};
+
+ParticleSetsInfo readParticleSetsInfo(const std::filesystem::path& timeDir);
+
+/// Write every field with `write == true` of every set into `timeDir/particles/`.
+template <int D>
+void writeParticleFields(const std::filesystem::path& timeDir, const ParticleStore<D>& store,
+                         const FieldWriteOptions& options, const std::string& geometry = {});
+
+/// Read a time directory into `store`. The store must be empty of particles; fields already
+/// registered are filled (Error if a file is missing for one of them unless `optional` names it);
+/// fields present on disk and not yet registered are registered with the dimensions from
+/// `particleSets`. A dimension mismatch between the case and D is an Error.
+template <int D>
+void readParticleFields(const std::filesystem::path& timeDir, ParticleStore<D>& store,
+                        const std::vector<std::string>& optional = {});
+
+}  // namespace era

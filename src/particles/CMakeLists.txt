@@ -1,0 +1,1 @@
+era_add_library(particles DEPS era::core)

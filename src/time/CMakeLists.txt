@@ -1,0 +1,1 @@
+era_add_library(time DEPS era::io era::core)
