@@ -2,14 +2,42 @@
 #pragma once
 /// Description
 ///   Geometry primitives that eraCaseSetup fills with particles, chosen by `type` through the
-///   `geometry` registry: box, cylinder, sphere, annulus, polygon (and the composites union and
-///   difference). Each answers "is this point inside?" and gives a bounding box; coordinates are
-///   3-vectors (the unused components of 1D/2D cases are 0). An optional `transform` rotates and
-///   translates the shape (applied in that order).
+///   `geometry` registry: box, cylinder, sphere, annulus, polygon, and the composites union and
+///   difference. Each answers "is this point inside?" and gives a bounding box; coordinates are
+///   3-vectors whose components beyond the case dimension are 0 (points read from a dictionary
+///   are truncated that way, so `(x y 1)` in a 2D case is `(x y 0)`). Points on the surface count
+///   as inside (polygon edges excepted: the even-odd rule decides there).
 ///
-/// Usage (inside a body of system/caseSetupDict)
-///   geometry  { type box; min (0 0 0) [mm]; max (100 2 0) [mm]; }
-///   transform { rotate { axis (0 0 1); angle 30 [deg]; } translate (0 5 0) [mm]; }
+///   An optional `transform` sub-dictionary inside the geometry dictionary rotates the shape about
+///   the origin and then translates it (TransformedGeometry.hpp). The angle is a plain number in
+///   degrees (there is no `[deg]` unit); in 2D the axis must be (0 0 1) or (0 0 -1), in 1D only
+///   `translate` is available.
+///
+///   Lengths accept units: `radius 5 [mm];`, `min (0 0 0) [mm];`.
+///
+/// Usage (the `geometry` block of a body of system/caseSetupDict)
+///   geometry
+///   {
+///       type      box;                 // box cylinder sphere annulus polygon union difference
+///       min       (0 0 0) [mm];
+///       max       (100 2 0) [mm];
+///       transform { rotate { axis (0 0 1); angle 30; } translate (0 5 0) [mm]; }
+///   }
+///
+///   Per type (D = case dimension):
+///     box        { min (..); max (..); }                     all D, min < max in D components
+///     cylinder   { point1 (..); point2 (..); radius r; }     3D finite cylinder, 2D rectangle of
+///                                                            half-width r about the segment, 1D
+///                                                            the segment (radius optional in 1D)
+///     sphere     { centre (..); radius r; }                  3D ball, 2D disc, 1D segment
+///     annulus    { point1; point2; innerRadius; outerRadius; }   3D tube
+///                { centre; innerRadius; outerRadius; }           2D ring (not 1D)
+///     polygon    { points ((x y 0) ...); }                   2D, even-odd rule, >= 3 points;
+///                { points (...); extrude (zmin zmax); }      3D prism (not 1D)
+///     union      { shapes { a {type ..;} b {type ..;} } }    inside any
+///     difference { shapes { a {type ..;} b {..} c {..} } }   inside a and none of the others
+///   The shapes of union and difference are a sub-dictionary of named shapes (in order); the
+///   OpenFOAM list form `shapes ( {type ..;} {type ..;} );` is accepted too (ShapeList.hpp).
 
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
@@ -27,6 +55,13 @@ struct BoundingBox {
         min = min.cwiseMin(p);
         max = max.cwiseMax(p);
     }
+    void add(const BoundingBox& b) {
+        min = min.cwiseMin(b.min);
+        max = max.cwiseMax(b.max);
+    }
+    bool empty() const { return (min.array() > max.array()).any(); }
+    /// Inclusive test on all three components (the unused ones are 0 for both box and point).
+    bool contains(const Vector3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
 };
 
 class Geometry {
@@ -35,7 +70,8 @@ public:
     static const char* familyName() { return "geometry"; }
 
     virtual ~Geometry() = default;
-    /// Build from a dictionary with a `type` entry, for a case of dimension `dim`.
+    /// Build from a dictionary with a `type` entry, for a case of dimension `dim`; wraps the shape
+    /// in a TransformedGeometry when the dictionary has a `transform` sub-dictionary.
     static std::unique_ptr<Geometry> New(const Dictionary& dict, int dim);
 
     virtual bool inside(const Vector3& p) const = 0;

@@ -13,19 +13,33 @@
 ///
 ///   Every entry remembers its file and line; every lookup remembers that it was made, so that
 ///   `reportUnused()` can warn about keywords the program never read, with a "did you mean"
-///   suggestion taken from the keywords it did ask for.
+///   suggestion taken from the keywords it did ask for. Entries referred to by a `$macro` count
+///   as read.
+///
+///   Where eraSPH differs from OpenFOAM v1912 (on purpose):
+///     - `key $dict;` makes `key` a copy of the dictionary (as OpenFOAM-dev does; v1912 makes a
+///       primitive entry of the dictionary's tokens, which nothing can read);
+///     - `$:a/b` (top level, then '/' scoping) is accepted; v1912 accepts only `$:a.b`;
+///     - after a duplicate in `#inputMode warn`, reading goes on (v1912 silently stops reading
+///       the file there);
+///     - integers are 64-bit (v1912 reads 3000000000 as a scalar);
+///     - a word with unbalanced '(' is an error (v1912 only warns).
+///   As in v1912: `#ifeq` compares numbers by kind and value (`#ifeq 1.0 1` is false), the first
+///   name of a '/' path is looked up in the current dictionary only (`$a/b`), a `FoamFile` header
+///   of an included file is dropped, and a stray `;` between entries is ignored.
 ///
 /// Usage
-///   Dictionary controlDict = Dictionary::readFile(caseDir / "system/controlDict");
+///   DictionaryReadOptions opt;  opt.caseDir = caseDir;      // entry paths relative to the case
+///   Dictionary controlDict = Dictionary::readFile(caseDir / "system/controlDict", opt);
 ///   Real endTime  = controlDict.get<Real>("endTime");
 ///   Real dt       = controlDict.getOrDefault<Real>("deltaT", 1e-6);
-///   std::string w = controlDict.getWord("writeControl", {"timeStep", "runTime", ...}, "timeStep");
+///   std::string w = controlDict.getWordOrDefault("writeControl", {"timeStep", "runTime"}, "timeStep");
 ///   Real v        = dict.getScalar("velocity", Dimensions::velocity());     // checks [m/s] etc.
 ///   controlDict.reportUnused();
 ///
 /// Entry paths are written with '/': `system/controlDict/functions/probes/fields`. The path of a
-/// top-level dictionary read from a case is the file path relative to the case when the reader is
-/// given one (`readFile(path, caseDir)`), else the file path.
+/// top-level dictionary read from a case is the file path relative to
+/// DictionaryReadOptions::caseDir when that is given, else the file path (readString: the name).
 
 #include "Error.hpp"
 #include "Types.hpp"
@@ -38,6 +52,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace era {
@@ -46,10 +61,11 @@ namespace era {
 struct Token {
     enum class Kind {
         Word,        ///< keyword or word value: `endTime`, `div(phi,U)`, `List<vector>`
-        String,      ///< quoted "text" (text holds the content without quotes, escapes resolved)
-        Integer,     ///< digits only, optional leading '-'
+        String,      ///< quoted "text": text holds the content; \" and backslash-newline are
+                     ///< resolved, other backslashes kept as written (as OpenFOAM does)
+        Integer,     ///< digits only, optional leading '-' (64-bit)
         Float,       ///< any other number
-        Punctuation, ///< one of ; ( ) { } : , = + * / and a lone -
+        Punctuation, ///< one of ; ( ) { } : , = + * / ] and a lone -
         Dimensions,  ///< [ ... ] as one token: text holds the inside, e.g. "1 -3 0 0 0 0 0" or "m/s"
         Variable,    ///< $name before expansion (only seen inside the reader)
         Directive,   ///< #word before processing (only seen inside the reader)
@@ -66,6 +82,47 @@ struct Token {
     bool isPunctuation(char c) const { return kind == Kind::Punctuation && punctuation == c; }
     std::string describe() const;  ///< e.g. "word 'abc'", "punctuation ')'", "number 1e-3"
     std::string toString() const;  ///< as it is written back: quoted strings, numbers as read
+
+    // Factories for code that builds entries (line 0 = not from a file).
+    static Token makeWord(std::string w, int line = 0);
+    static Token makeString(std::string s, int line = 0);
+    static Token makeNumber(Real v, int line = 0);        ///< Float; text = shortest exact form
+    static Token makeInteger(long long v, int line = 0);
+    static Token makePunctuation(char c, int line = 0);
+};
+
+/// Splits OpenFOAM-syntax text into tokens (case-workflow.md 1.2): skips both comment kinds,
+/// counts lines, and returns words, strings, numbers, punctuation, `[...]` dimensions, `$`
+/// variables, `#` directives and `#{ ... #}` verbatim text. No macro or directive processing
+/// (that is the reader's job). A word is a run of characters other than whitespace and
+/// `" ' / ; { } $`, in which parentheses must balance (an unbalanced ')' ends it): `div(phi,U)`.
+/// A number starts with a digit, '-' or '.' and continues over `0-9 . + - e E`; then `2D` is the
+/// number 2 and the word D, as in OpenFOAM. Errors (unterminated string or comment, raw newline
+/// in a string, bad number) name the file and line. Linear in the text length; `text` must
+/// outlive the lexer; `offset` starts reading part-way (line numbers count from `firstLine`).
+class DictionaryLexer {
+public:
+    DictionaryLexer(std::string_view text, std::string file, int firstLine = 1, std::size_t offset = 0);
+    /// The next token; false at the end of the text.
+    bool next(Token& token);
+    int line() const { return line_; }             ///< current line
+    std::size_t offset() const { return pos_; }    ///< byte offset of the next unread character
+    const std::string& file() const { return file_; }
+
+    /// All tokens of a text (used for environment-variable values and unit re-spacing).
+    static std::vector<Token> tokenize(std::string_view text, const std::string& file = "<string>", int line = 1);
+
+private:
+    std::string_view text_;
+    std::string file_;
+    std::size_t pos_ = 0;
+    int line_ = 1;
+
+    void skipSpaceAndComments();
+    [[noreturn]] void fail(const std::string& message, int line) const;
+    void readString(Token& t);
+    void readNumberOrMinus(Token& t);
+    void readWordChars(std::string& out, bool variable);
 };
 
 /// The tokens of one primitive entry, read in order with type checks. Errors name the entry
@@ -84,11 +141,15 @@ public:
     SourceLocation whereToken() const;  ///< location of the current token
 
     Real readScalar();
+    /// A scalar with an optional unit before or after it (`35 [mm^3/us^2]`, `[0 1 -1 0 0 0 0] 500`),
+    /// returned in SI. A unit of other dimensions than `dims` is an Error naming both.
+    Real readScalar(const Dimensions& dims);
     long long readInteger();
     std::string readWord();    ///< a Word token
     std::string readString();  ///< a String or a Word token
     bool readSwitch();         ///< on|off yes|no true|false y|n t|f none|any
     Vector3 readVector();      ///< ( x y z )
+    Vector3 readVector(const Dimensions& dims);  ///< ( x y z ) with an optional unit before or after
     void readPunctuation(char c);
     /// A list: `( a b c )`, `N ( a b c )`, `N { a }`, optionally after `List<T>`; `readItem`
     /// reads one element from this stream.
@@ -108,6 +169,11 @@ private:
     std::vector<Token> tokens_;
     std::size_t pos_ = 0;
     SourceLocation where_;
+
+    void skipItem();  ///< one token or one balanced ( ) / { } group
+    std::optional<Unit> unitAt();  ///< parse the unit token at pos_, if it is one (advances)
+    Real convert(Real value, const std::optional<Unit>& unit, const Dimensions& dims,
+                 const SourceLocation& at) const;
 };
 
 class Dictionary;
@@ -135,6 +201,7 @@ public:
 
 private:
     friend class Dictionary;
+    friend class DictionaryReader;
     std::string keyword_;
     std::vector<Token> tokens_;
     std::unique_ptr<Dictionary> dict_;
@@ -143,17 +210,30 @@ private:
     mutable bool used_ = false;
 };
 
-/// Options for reading. `etcDirs` is the search path of `#includeEtc` (user, site, shipped),
-/// normally `etcSearchPath()` from EtcFiles.hpp.
+/// Options for reading. `etcDirs` is the search path of `#includeEtc` (user, site, shipped); when
+/// empty, `etcSearchPath()` of EtcFiles.hpp is used.
 struct DictionaryReadOptions {
     std::vector<std::filesystem::path> etcDirs;
     std::filesystem::path caseDir;  ///< if set, entry paths are made relative to it
     bool expandEnvironment = true;
 };
 
+/// Options for writing. `precision` 0 writes numbers and units as they were read (values set by
+/// the program in the shortest form that reads back exactly); N > 0 writes them the way
+/// OpenFOAM does with writePrecision N (numbers through %.Ng, units re-spaced as `[ m / s]`),
+/// which is what `foamDictionary -expand` prints with N = 6.
+struct DictionaryWriteOptions {
+    int precision = 0;
+};
+
 class Dictionary {
 public:
     Dictionary() = default;
+    Dictionary(const Dictionary& other);
+    Dictionary(Dictionary&& other) noexcept;
+    Dictionary& operator=(const Dictionary& other);
+    Dictionary& operator=(Dictionary&& other) noexcept;
+    ~Dictionary();
     /// An empty dictionary named `path` (entry path prefix), located in `file`.
     explicit Dictionary(std::string path, std::string file = {});
 
@@ -224,8 +304,10 @@ public:
     void markAllUsed() const;
     /// Entries (recursively) never looked up, as full entry paths with their locations.
     std::vector<SourceLocation> unusedEntries() const;
-    /// Warn (or fail, in strict mode) for each unused entry: "keyword 'writeFormatt' is not used
-    /// by <program>; did you mean 'writeFormat'?". Returns the number reported.
+    /// Warn (or fail, in strict mode) for each unused entry: "keyword 'writeFormatt' in
+    /// system/controlDict is never read by <program>; did you mean 'writeFormat'?" (the
+    /// suggestion comes from the keys the program asked that dictionary for). Returns the number
+    /// reported. A sub-dictionary never looked up is reported once, not entry by entry.
     int reportUnused() const;
 
     // ---- Building and writing --------------------------------------------------------------
@@ -244,7 +326,13 @@ public:
     /// Write the entries in OpenFOAM layout (keyword padded to column 16, sub-dictionaries
     /// indented by 4, as `foamDictionary -expand` prints), without header.
     void write(std::ostream& os, int indent = 0) const;
-    std::string toString() const;
+    void write(std::ostream& os, const DictionaryWriteOptions& options, int indent = 0) const;
+    std::string toString(const DictionaryWriteOptions& options = {}) const;
+
+    /// The enclosing dictionary (null at top level).
+    const Dictionary* parent() const { return parent_; }
+    /// Entries of this dictionary whose keyword matches `key` exactly (no patterns); null if none.
+    const Entry* findLocalEntry(const std::string& key) const { return findLocal(key); }
 
 private:
     friend class Entry;
@@ -261,6 +349,9 @@ private:
     const Entry* findLocal(const std::string& key) const;
     void noteQuery(const std::string& key) const;
     void reparent();
+    void rename(const std::string& path);  ///< set the entry path of this dict and everything below
+    void adopt(Entry& e);                  ///< fix entry path / parent of an entry being inserted
+    void reportUnusedInto(std::vector<std::pair<const Entry*, const Dictionary*>>& out) const;
 };
 
 /// FoamFile header fields written at the top of every file eraSPH writes.

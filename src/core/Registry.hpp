@@ -85,8 +85,15 @@ private:
 /// `FunctionObject<2>`; pass it in parentheses if it contains a comma.
 #define ERA_REGISTER(RegistryType, Derived, word)                                                       \
     namespace {                                                                                         \
-    [[maybe_unused]] const bool ERA_REGISTRY_CONCAT(eraRegistered_, __LINE__) = RegistryType::add(      \
+    [[maybe_unused]] const bool ERA_REGISTRY_CONCAT(eraRegistered_, __COUNTER__) = RegistryType::add(      \
         word, [](auto&&... args) -> std::unique_ptr<typename RegistryType::BaseType> {                 \
             return std::make_unique<Derived>(std::forward<decltype(args)>(args)...);                    \
         });                                                                                             \
     }
+
+/// Register a class template for D = 1, 2, 3 in the registries of a templated family:
+/// `ERA_REGISTER_DIMS(Package, Gravity, "gravity")` registers Gravity<D> in Package<D>::Registry.
+#define ERA_REGISTER_DIMS(Family, Derived, word)          \
+    ERA_REGISTER(Family<1>::Registry, Derived<1>, word)   \
+    ERA_REGISTER(Family<2>::Registry, Derived<2>, word)   \
+    ERA_REGISTER(Family<3>::Registry, Derived<3>, word)

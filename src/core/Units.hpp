@@ -2,17 +2,22 @@
 #pragma once
 /// Description
 ///   Physical dimensions and units of dictionary values. Values are held in SI inside the code.
-///   A dictionary may give a unit in brackets, before or after the value:
-///     - an OpenFOAM dimension set `[kg m s K mol A cd]` (5 or 7 exponents; SI, factor 1), or
-///     - a unit expression: products and quotients of named units with integer powers, e.g.
-///       `[m/s]`, `[kg/m^3]`, `[g/cm^3]`, `[GPa]`, `[mm^3/us^2]`, `[J/(kg*K)]` is not supported
-///       (no parentheses), write `[J/kg/K]`.
+///   A dictionary may give a unit in brackets, before or after the value (`35 [mm^3/us^2]`,
+///   `[0 1 -1 0 0 0 0] 500`):
+///     - an OpenFOAM dimension set `[kg m s K mol A cd]` (5 or 7 integer exponents; SI, factor 1), or
+///     - a unit expression: named units with integer powers joined by `*`, `/` or spaces, where
+///       `/` divides by the next factor only: `[m/s]`, `[kg/m^3]`, `[g/cm^3]`, `[GPa]`,
+///       `[mm^3/us^2]`, `[1/s]`, `[m s^-1]`. Parentheses are not supported: write `[J/kg/K]` for
+///       J/(kg K).
 ///   Named units: m cm mm um km, s ms us ns, kg g mg, K, mol, A, cd; derived N Pa kPa MPa GPa bar
-///   kbar Mbar J kJ MJ W; dimensionless `-` or empty.
+///   kbar Mbar J kJ MJ W; dimensionless `[-]` or `[]`.
+///   Angles have no unit here on purpose: `deg`/`rad` are not accepted (a silent factor would hide
+///   which one a model expects). Callers read angles as plain numbers, in degrees, and say so.
 ///
 /// Usage
-///   Unit u = parseUnit("mm^3/us^2");      // u.factor = 1e9, u.dims = length^3 time^-2
-///   Real k = 35 * u.factor;               // 3.5e10 m^3/s^2
+///   Unit u = parseUnit("mm^3/us^2");      // u.factor = 1e3, u.dims = length^3 time^-2
+///   Real k = 35 * u.factor;               // 3.5e4 m^3/s^2
+///   Normally through Dictionary::getScalar(key, Dimensions::velocity()) etc.
 
 #include "Types.hpp"
 

@@ -15,6 +15,7 @@
 ///   dir.commit();                                       // without commit, the destructor removes it
 
 #include <filesystem>
+#include <string>
 
 namespace era {
 

@@ -28,7 +28,13 @@
 ///   parentheses in ascii, raw little-endian doubles / int32 labels between, header
 ///   `arch "LSB;label=32;scalar=64"`). The reader accepts both, with or without a count, checks
 ///   the count against the set size and the `class` against the field type, and reports a
-///   truncated or garbled file with its path and line.
+///   truncated or garbled file with its path and line. Lists are always written multi-line (also
+///   short ones, which OpenFOAM puts on one line, `3(1 2 3)`; both are read), followed by two blank
+///   lines and the closing rule. Binary labels are int32: a label that does not fit is an Error
+///   (write ascii). `arch` label=64 and scalar=32, and MSB byte order, are read too.
+///
+///   Vectors on disk have 3 components and tensors 9 (row-major), padded with zeros for D < 3;
+///   reading a non-zero padding component is an Error (the particle is out of plane).
 
 #include "core/Dictionary.hpp"
 #include "particles/ParticleStore.hpp"
@@ -62,10 +68,13 @@ template <int D>
 void writeParticleFields(const std::filesystem::path& timeDir, const ParticleStore<D>& store,
                          const FieldWriteOptions& options, const std::string& geometry = {});
 
-/// Read a time directory into `store`. The store must be empty of particles; fields already
-/// registered are filled (Error if a file is missing for one of them unless `optional` names it);
+/// Read a time directory into `store`. The store must be empty of particles and sets; fields already
+/// registered are filled (Error if a file is missing for one of them unless `optional` names it, or
+/// the field is registered with write == false and absent from `particleSets`: it stays zero);
 /// fields present on disk and not yet registered are registered with the dimensions from
-/// `particleSets`. A dimension mismatch between the case and D is an Error.
+/// `particleSets`. A registered field whose type or dimensions differ from `particleSets`, and a
+/// dimension mismatch between the case and D, are Errors. `<name>.gz` is read when `<name>` is absent.
+/// Binary bodies are streamed from the file (no file-sized buffer); ascii ones are read whole.
 template <int D>
 void readParticleFields(const std::filesystem::path& timeDir, ParticleStore<D>& store,
                         const std::vector<std::string>& optional = {});

@@ -5,7 +5,8 @@
 ///   per particle set and write time, holding the points, one vertex cell per particle, every
 ///   field with `write == true` as point data (vectors padded to 3 components, tensors as 9), and
 ///   the time as `TimeValue` field data. Binary appended raw + zlib with UInt64 headers by
-///   default, ascii on request (case-workflow.md section 4).
+///   default, ascii on request (case-workflow.md section 4). The position field `x` gives the
+///   points and is not repeated as point data; labels are written as Int64.
 ///
 ///   Files: `VTK/<set>/<set>_<index>.vtp` with a zero-padded write index, and a `.pvd` collection
 ///   `VTK/<case>.pvd` with one named part per set (see PvdCollection).
@@ -20,7 +21,13 @@ namespace era {
 struct VtkWriteOptions {
     bool ascii = false;
     bool compress = true;  ///< zlib (ignored for ascii)
+    /// zlib level 1..9. 1 is about three times faster than VTK's default 5 on particle data, for
+    /// files a few per cent larger (1e6 2D particles: ~100 MB raw).
+    int compressionLevel = 1;
 };
+
+/// `vtkDir/<set>/<set>_<index>.vtp`, the index zero-padded to 6 digits (`plate/plate_000012.vtp`).
+std::filesystem::path vtkSetFile(const std::filesystem::path& vtkDir, const std::string& setName, long index);
 
 /// Write one set to `file` (parent directories created; written to a temporary name and renamed).
 /// Error naming the file if VTK fails.

@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "caseSetup/ParticleGenerator.hpp"
+
+#include "caseSetup/Geometry.hpp"
+#include "caseSetup/GeometryInput.hpp"
+#include "caseSetup/Lattice.hpp"
+#include "caseSetup/TransformedGeometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+namespace era {
+
+int caseDimension(const Dictionary& caseSetupDict) {
+    const long long dim = caseSetupDict.get<long long>("dimension");
+    if (dim < 1 || dim > 3)
+        throw Error(str() << "'dimension' must be one of 3(1 2 3), found " << dim, caseSetupDict.where("dimension"));
+    return static_cast<int>(dim);
+}
+
+namespace {
+
+/// One body of caseSetupDict/bodies, read and checked, with its accepted lattice points.
+struct Body {
+    std::string name;
+    std::string material;
+    std::unique_ptr<Geometry> shape;  ///< in world coordinates (earlier-body test)
+    BoundingBox worldBox;
+    Lattice::Type lattice = Lattice::Type::cartesian;
+    Real dx = 0, hdx = 0, rho = 0, e = 0;
+    Vector3 v = Vector3::Zero();
+    Real cellVolume = 0;
+    std::vector<Vector3> points;  ///< world positions, 3 components
+};
+
+Real readPositive(const Dictionary& dict, const std::string& key, const Dimensions& dims, const std::string& unit) {
+    const Real value = dict.getScalar(key, dims);
+    if (!(value > 0) || !std::isfinite(value))
+        throw Error(str() << "'" << key << "' must be > 0, found " << value << unit, dict.where(key));
+    return value;
+}
+
+template <int D>
+Body readBody(const Dictionary& bodies, const std::string& name, const Dictionary& defaults, bool axisymmetric) {
+    if (!bodies.isDict(name))
+        throw Error(str() << "Entry '" << name << "' of 'bodies' must be a body dictionary { material ..; geometry {..} .. }",
+                    bodies.where(name));
+    const Dictionary& dict = bodies.subDict(name);
+    Body b;
+    b.name = name;
+    b.material = dict.get<std::string>("material");
+
+    if (dict.found("dx"))
+        b.dx = readPositive(dict, "dx", Dimensions::length(), " m");
+    else if (defaults.found("dx"))
+        b.dx = readPositive(defaults, "dx", Dimensions::length(), " m");
+    else
+        throw Error(str() << "Body '" << name << "' needs 'dx' (there is no default 'dx' in the dictionary)",
+                    dict.where());
+    b.hdx = dict.found("hdx") ? readPositive(dict, "hdx", Dimensions::none(), "")
+          : defaults.found("hdx") ? readPositive(defaults, "hdx", Dimensions::none(), "")
+                                  : 1.3;
+
+    const std::string lattice = dict.getWordOrDefault("lattice", {"cartesian", "hexagonal"}, "cartesian");
+    b.lattice = Lattice::parseType(lattice);
+    if (b.lattice == Lattice::Type::hexagonal && D != 2)
+        throw Error(str() << "The hexagonal lattice is available in 2D cases only (this case is " << D
+                          << "D); use 'lattice cartesian;'",
+                    dict.where("lattice"));
+
+    b.rho = readPositive(dict, "rho", Dimensions::density(), " kg/m^3");
+    b.v = dict.getVectorOrDefault("v", Dimensions::velocity(), Vector3::Zero());
+    for (int k = D; k < 3; ++k)
+        if (b.v[k] != 0) {
+            warning(str() << "Body '" << name << "': velocity components beyond the first " << D
+                          << " are ignored in a " << D << "D case",
+                    dict.where("v"));
+            break;
+        }
+    b.v = truncateToDim(b.v, D);
+    b.e = dict.getScalarOrDefault("e", Dimensions::specificEnergy(), 0);
+    if (!std::isfinite(b.e)) throw Error("'e' must be finite", dict.where("e"));
+
+    b.shape = Geometry::New(dict.subDict("geometry"), D);
+    if (dict.found("transform"))
+        b.shape = std::make_unique<TransformedGeometry>(std::move(b.shape),
+                                                        RigidTransform::read(dict.subDict("transform"), D));
+    b.worldBox = b.shape->bounds();
+    if (axisymmetric && b.worldBox.min[0] < -1e-9 * b.dx)
+        throw Error(str() << "Body '" << name << "' extends to r = " << b.worldBox.min[0]
+                          << " m, below the axis r = 0 of an axisymmetric case (x = (r, z), r >= 0); its bounding box is "
+                          << vectorString(b.worldBox.min, D) << " to " << vectorString(b.worldBox.max, D) << " m",
+                    dict.where("geometry"));
+    return b;
+}
+
+/// Fill `body.points` with the lattice points inside its shape and inside no earlier body. The
+/// lattice is laid in the shape's own frame (inside all transforms) and then moved with it, so
+/// a rotated plate keeps rows parallel to its faces.
+template <int D>
+void fillBody(Body& body, const std::vector<Body>& earlier, const Dictionary& dict) {
+    const Geometry* local = body.shape.get();
+    RigidTransform T;
+    while (const auto* moved = dynamic_cast<const TransformedGeometry*>(local)) {
+        T = T.after(moved->transform());
+        local = &moved->shape();
+    }
+    const bool identity = T.R == Eigen::Matrix3d::Identity() && T.t == Vector3::Zero();
+    const BoundingBox localBox = local->bounds();
+
+    std::unique_ptr<Lattice> lattice;
+    try {
+        lattice = std::make_unique<Lattice>(body.lattice, D, body.dx, localBox);
+    } catch (const Error& err) {
+        throw Error(str() << "Body '" << body.name << "': " << err.message(), dict.where());
+    }
+    body.cellVolume = lattice->cellVolume();
+
+    const Index rows = lattice->rows();
+    const Index nx = lattice->pointsPerRow();
+    const Index nBlocks = std::min<Index>(rows, 512);
+    std::vector<std::vector<Vector3>> blocks(static_cast<std::size_t>(nBlocks));
+    Index insideOwn = 0;
+
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : insideOwn)
+    for (Index blk = 0; blk < nBlocks; ++blk) {
+        std::vector<Vector3>& out = blocks[static_cast<std::size_t>(blk)];
+        const Index r0 = blk * rows / nBlocks, r1 = (blk + 1) * rows / nBlocks;
+        for (Index r = r0; r < r1; ++r) {
+            for (Index i = 0; i < nx; ++i) {
+                const Vector3 xl = lattice->point(r, i);
+                if (!local->inside(xl)) continue;
+                ++insideOwn;
+                const Vector3 x = identity ? xl : T.apply(xl);
+                bool claimed = false;
+                for (const Body& e : earlier)
+                    if (e.worldBox.contains(x) && e.shape->inside(x)) {
+                        claimed = true;
+                        break;
+                    }
+                if (!claimed) out.push_back(x);
+            }
+        }
+    }
+    std::size_t total = 0;
+    for (const auto& blk : blocks) total += blk.size();
+    body.points.reserve(total);
+    for (const auto& blk : blocks) body.points.insert(body.points.end(), blk.begin(), blk.end());
+
+    if (body.points.empty()) {
+        const std::string box = vectorString(body.worldBox.min, D) + " to " + vectorString(body.worldBox.max, D);
+        if (insideOwn == 0)
+            throw Error(str() << "Body '" << body.name << "' has no particles: no point of its "
+                              << Lattice::typeName(body.lattice) << " lattice with dx = " << body.dx
+                              << " m lies inside its geometry (bounding box " << box
+                              << " m); use a smaller dx or check the geometry and its units",
+                        dict.where());
+        std::string others;
+        for (const Body& e : earlier) others += (others.empty() ? "" : ", ") + e.name;
+        throw Error(str() << "Body '" << body.name << "' has no particles: all " << insideOwn
+                          << " lattice points inside its geometry (bounding box " << box << " m, dx = " << body.dx
+                          << " m) belong to earlier bodies (" << others << "); the first body wins on overlap",
+                    dict.where());
+    }
+}
+
+}  // namespace
+
+template <int D>
+ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<BodySummary>* summary) {
+    const int dim = caseDimension(caseSetupDict);
+    if (dim != D)
+        throw Error(str() << "The dictionary is for a " << dim << "D case, but particles were requested for " << D << "D",
+                    caseSetupDict.where("dimension"));
+    const bool axisymmetric =
+        caseSetupDict.getWordOrDefault("geometry", {"planar", "axisymmetric"}, "planar") == "axisymmetric";
+    if (axisymmetric && D != 2)
+        throw Error(str() << "'geometry axisymmetric' needs 'dimension 2', this case has dimension " << D,
+                    caseSetupDict.where("geometry"));
+    if (caseSetupDict.found("dx")) readPositive(caseSetupDict, "dx", Dimensions::length(), " m");
+    if (caseSetupDict.found("hdx")) readPositive(caseSetupDict, "hdx", Dimensions::none(), "");
+
+    const Dictionary& bodiesDict = caseSetupDict.subDict("bodies");
+    const std::vector<std::string> names = bodiesDict.keys();
+    if (names.empty()) throw Error("'bodies' is empty: there is nothing to fill with particles", bodiesDict.where());
+
+    std::vector<Body> bodies;
+    bodies.reserve(names.size());
+    for (const std::string& name : names) {
+        Body b = readBody<D>(bodiesDict, name, caseSetupDict, axisymmetric);
+        fillBody<D>(b, bodies, bodiesDict.subDict(name));
+        bodies.push_back(std::move(b));
+    }
+
+    ParticleStore<D> store;
+    using Vector = typename Dim<D>::Vector;
+    store.addVectorField("x", Dimensions::length(), true, "position");
+    store.addVectorField("v", Dimensions::velocity(), true, "velocity");
+    store.addScalarField("m", Dimensions::mass(), true, "mass");
+    store.addScalarField("rho", Dimensions::density(), true, "density");
+    store.addScalarField("e", Dimensions::specificEnergy(), true, "specific internal energy");
+    store.addScalarField("h", Dimensions::length(), true, "smoothing length");
+    store.addLabelField("id", true, "particle index at set-up");
+
+    if (summary) summary->clear();
+    for (const Body& b : bodies) {
+        const Index begin = store.addSet(b.name, b.material, static_cast<Index>(b.points.size()));
+        auto& x = store.vector("x");
+        auto& v = store.vector("v");
+        auto& m = store.scalar("m");
+        auto& rho = store.scalar("rho");
+        auto& e = store.scalar("e");
+        auto& h = store.scalar("h");
+        auto& id = store.label("id");
+        const Vector vb = toDim<D>(b.v);
+        Real mass = 0;
+        for (std::size_t k = 0; k < b.points.size(); ++k) {
+            const Index i = begin + static_cast<Index>(k);
+            const Vector3& p = b.points[k];
+            x[i] = toDim<D>(p);
+            v[i] = vb;
+            // Axisymmetric: the particle stands for the ring of cross-section cellVolume at radius r.
+            m[i] = b.rho * b.cellVolume * (axisymmetric ? 2 * std::numbers::pi * std::max<Real>(p[0], 0) : 1);
+            rho[i] = b.rho;
+            e[i] = b.e;
+            h[i] = b.hdx * b.dx;
+            id[i] = i;
+            mass += m[i];
+        }
+        if (summary)
+            summary->push_back(BodySummary{b.name, b.material, static_cast<Index>(b.points.size()), mass, b.dx});
+    }
+    return store;
+}
+
+template ParticleStore<1> generateParticles<1>(const Dictionary&, std::vector<BodySummary>*);
+template ParticleStore<2> generateParticles<2>(const Dictionary&, std::vector<BodySummary>*);
+template ParticleStore<3> generateParticles<3>(const Dictionary&, std::vector<BodySummary>*);
+
+}  // namespace era

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   A physics package: one piece of physics a scene declares (gravity, hydrodynamics, strength,
+///   burn ...). A package registers the fields it needs, contributes to named stages of the
+///   derivative evaluation, and votes on the time step (Spheral's physics packages). The solver
+///   runs the stages in a fixed order, each over the packages that take part in it:
+///
+///       neighbours -> density -> equationOfState -> boundaries -> forces
+///
+///   A scene pays only for what it declares: without a package there is no field and no stage.
+///   Chosen by keyword through the `package` registry, from `constant/sphProperties`:
+///
+///       packages
+///       {
+///           gravity { value (0 -9.81 0) [m/s^2]; }   // keyword = type unless `type` is given
+///       }
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "particles/ParticleStore.hpp"
+#include "physics/EvolvedFields.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace era {
+
+enum class Stage { neighbours, density, equationOfState, boundaries, forces };
+
+/// The stages in the order the solver runs them.
+const std::vector<Stage>& stageOrder();
+std::string stageName(Stage stage);
+
+/// Set-up information a package may need beyond its own dictionary.
+struct PackageContext {
+    std::string geometry;  ///< "planar" or "axisymmetric" for 2D; empty otherwise
+};
+
+template <int D>
+class Package {
+public:
+    using Registry = era::Registry<Package<D>, const std::string&, const Dictionary&, const PackageContext&>;
+    static const char* familyName() { return "package"; }
+
+    Package(std::string name) : name_(std::move(name)) {}
+    virtual ~Package() = default;
+
+    /// Build the package `type` (or `name` when the dictionary has no `type`).
+    static std::unique_ptr<Package> New(const std::string& name, const Dictionary& dict, const PackageContext& context);
+
+    const std::string& name() const { return name_; }
+
+    /// Register the fields this package reads or writes, and the fields it evolves in time.
+    virtual void registerFields(ParticleStore<D>& store, EvolvedFields& evolved) = 0;
+    /// Once, after the initial fields have been read.
+    virtual void initialise(ParticleStore<D>& /*store*/) {}
+    /// The stages this package takes part in.
+    virtual std::vector<Stage> stages() const = 0;
+    /// Contribute to `stage` at time t (rate fields are summed into).
+    virtual void run(Stage stage, ParticleStore<D>& store, double t) = 0;
+    /// Largest stable time step this package allows (great = no limit).
+    virtual double maxDeltaT(const ParticleStore<D>& /*store*/) const { return great; }
+
+private:
+    std::string name_;
+};
+
+}  // namespace era

@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "physics/Solver.hpp"
+
+#include "core/Error.hpp"
+#include "io/AtomicDirectory.hpp"
+#include "io/ParticleFieldIO.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <ostream>
+
+namespace fs = std::filesystem;
+
+namespace era {
+
+namespace {
+std::atomic<int> receivedSignal{0};
+
+extern "C" void onStopSignal(int signal) { receivedSignal = signal; }
+
+Dictionary readOptional(const fs::path& file, const std::string& path, const DictionaryReadOptions& options) {
+    if (fs::exists(file)) return Dictionary::readFile(file, options);
+    return Dictionary(path, file.string());
+}
+
+std::string formatSeconds(double s) {
+    if (!std::isfinite(s) || s < 0) return "?";
+    const long long t = static_cast<long long>(s + 0.5);
+    std::ostringstream os;
+    os << t / 3600 << ":" << std::setw(2) << std::setfill('0') << (t / 60) % 60 << ":" << std::setw(2)
+       << std::setfill('0') << t % 60;
+    return os.str();
+}
+}  // namespace
+
+void installStopHandlers() {
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+}
+
+int stopSignal() { return receivedSignal; }
+
+SolverCase::SolverCase(const CommandLine& args) : layout(args.caseDir()) {
+    readOptions.caseDir = layout.root();
+    controlDict = Dictionary::readFile(layout.system("controlDict"), readOptions);
+    sphProperties = readOptional(layout.constant("sphProperties"), "constant/sphProperties", readOptions);
+    sphSchemes = readOptional(layout.system("sphSchemes"), "system/sphSchemes", readOptions);
+    options.functionObjects = !args.found("noFunctionObjects");
+    options.latestTime = args.found("latestTime");
+    options.startTime = args.value("time");
+    if (options.latestTime && !options.startTime.empty())
+        throw Error("sphSolve takes either -latestTime or -time, not both");
+    // The command line overrides startFrom, as a user restarting by hand expects.
+    if (options.latestTime) {
+        controlDict.set("startFrom", std::string("latestTime"));
+    } else if (!options.startTime.empty()) {
+        controlDict.set("startFrom", std::string("startTime"));
+        std::size_t used = 0;
+        double value = 0;
+        try {
+            value = std::stod(options.startTime, &used);
+        } catch (const std::exception&) {
+        }
+        if (used != options.startTime.size())
+            throw Error("-time takes one time to start from, not '" + options.startTime + "'");
+        controlDict.set("startTime", value);
+    }
+    time = std::make_unique<Time>(layout, controlDict);
+    startInfo = readParticleSetsInfo(layout.timePath(time->startTimeName()));
+}
+
+template <int D>
+Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
+    : case_(sphCase), log_(log), time_(*sphCase.time) {
+    const fs::path startDir = case_.layout.timePath(time_.startTimeName());
+    logInterval_ = std::max(1LL, case_.controlDict.getOrDefault<long long>("logInterval", 1));
+
+    // Fields: integrator first, then each package, then whatever the start time holds.
+    integrator_ = Integrator<D>::New(case_.sphSchemes);
+    integrator_->registerFields(store_, evolved_);
+    store_.addScalarField("m", Dimensions::mass(), true, "mass");
+    store_.addLabelField("id", true, "particle number at set-up");
+
+    PackageContext context{case_.startInfo.geometry};
+    if (const Dictionary* packages = case_.sphProperties.findDict("packages")) {
+        for (const auto& key : packages->dictKeys()) {
+            packages_.push_back(Package<D>::New(key, packages->subDict(key), context));
+            packages_.back()->registerFields(store_, evolved_);
+        }
+    } else if (case_.sphProperties.found("packages")) {
+        throw Error("'packages' must be a dictionary of packages: packages { gravity { ... } }",
+                    case_.sphProperties.where("packages"));
+    }
+
+    // Rate fields are restored from a restart directory when present, so that the run resumes
+    // exactly where it stopped; at the first start they are computed.
+    std::vector<std::string> rates{"dvdt"};
+    for (const auto& p : evolved_.scalars) rates.push_back(p.rate);
+    for (const auto& p : evolved_.vectors) rates.push_back(p.rate);
+    readParticleFields(startDir, store_, rates);
+    ratesCurrent_ = true;
+    for (const auto& r : rates)
+        if (!fs::exists(startDir / "particles" / (store_.sets().empty() ? std::string() : store_.sets()[0].name) / r))
+            ratesCurrent_ = false;
+
+    for (auto& p : packages_) p->initialise(store_);
+
+    // Function objects: those of controlDict, plus the VTK output at write times.
+    FunctionObjectContext fo;
+    fo.layout = &case_.layout;
+    fo.startTimeName = time_.startTimeName();
+    fo.writePrecision = time_.writePrecision();
+    const Dictionary* functions =
+        case_.options.functionObjects ? case_.controlDict.findDict("functions") : nullptr;
+    if (!case_.options.functionObjects) case_.controlDict.markAllUsed();
+    functions_ = FunctionObjectList<D>(functions, fo);
+    if (case_.controlDict.getSwitchOrDefault("vtk", true) && !functions_.hasType("vtk")) {
+        Dictionary vtk("system/controlDict/vtk", case_.layout.system("controlDict").string());
+        vtk.set("type", std::string("vtk"));
+        vtk.set("writeControl", std::string("writeTime"));
+        functions_.add(FunctionObject<D>::New("vtk", vtk, fo));
+    }
+
+    case_.controlDict.reportUnused();
+    case_.sphProperties.reportUnused();
+    case_.sphSchemes.reportUnused();
+
+    log_ << "Case dimension " << D << (context.geometry.empty() ? "" : " (" + context.geometry + ")") << ", "
+         << store_.size() << " particles in " << store_.sets().size() << " sets, starting from time "
+         << time_.startTimeName() << "\n";
+    for (const auto& s : store_.sets())
+        log_ << "    set " << s.name << ": " << s.size() << " particles of " << s.material << "\n";
+    log_ << "Packages:";
+    if (packages_.empty()) log_ << " none (free motion)";
+    for (const auto& p : packages_) log_ << " " << p->name();
+    log_ << "\nFields:";
+    for (const auto& f : store_.fields()) log_ << " " << f.name;
+    log_ << "\nMemory: " << store_.bytesPerParticle() << " bytes of fields per particle\n"
+         << "OpenMP threads: " << omp_get_max_threads() << "\n\n";
+}
+
+template <int D>
+void Solver<D>::evaluate(double t) {
+    auto& a = store_.vector("dvdt");
+    std::fill(a.begin(), a.end(), Dim<D>::Vector::Zero());
+    for (const auto& p : evolved_.scalars) {
+        auto& r = store_.scalar(p.rate);
+        std::fill(r.begin(), r.end(), 0.0);
+    }
+    for (const auto& p : evolved_.vectors) {
+        auto& r = store_.vector(p.rate);
+        std::fill(r.begin(), r.end(), Dim<D>::Vector::Zero());
+    }
+    for (Stage stage : stageOrder()) {
+        const auto start = std::chrono::steady_clock::now();
+        bool ran = false;
+        for (auto& p : packages_) {
+            const auto stages = p->stages();
+            if (std::find(stages.begin(), stages.end(), stage) == stages.end()) continue;
+            p->run(stage, store_, t);
+            ran = true;
+        }
+        if (ran)
+            stageSeconds_[stageName(stage)] +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+}
+
+template <int D>
+double Solver<D>::stableDeltaT() const {
+    double dt = great;
+    for (const auto& p : packages_) dt = std::min(dt, p->maxDeltaT(store_));
+    return dt;
+}
+
+template <int D>
+void Solver<D>::checkState() const {
+    auto fail = [&](const std::string& field, Index i, const std::string& value) {
+        const auto& set = store_.sets()[store_.setOf(i)];
+        std::ostringstream os;
+        os << "Non-finite " << field << " = " << value << " at time " << time_.name() << " (step " << time_.index()
+           << ")\n    particle " << i - set.begin << " of set '" << set.name << "' (id "
+           << store_.label("id")[i] << ") at x = (" << store_.vector("x")[i].transpose() << ")\n    last good write: "
+           << (lastWrite_.empty() ? time_.startTimeName() : lastWrite_);
+        throw Error(os.str());
+    };
+    const Index n = store_.size();
+    for (const char* name : {"x", "v"}) {
+        const auto& f = store_.vector(name);
+        for (Index i = 0; i < n; ++i)
+            if (!f[i].allFinite()) {
+                std::ostringstream v;
+                v << "(" << f[i].transpose() << ")";
+                fail(name, i, v.str());
+            }
+    }
+    for (const auto& p : evolved_.scalars) {
+        const auto& f = store_.scalar(p.field);
+        for (Index i = 0; i < n; ++i)
+            if (!std::isfinite(f[i])) fail(p.field, i, std::to_string(f[i]));
+    }
+}
+
+template <int D>
+void Solver<D>::write() {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string name = time_.name();
+    {
+        AtomicDirectory dir(case_.layout.timePath(name));
+        FieldWriteOptions options;
+        options.format = time_.writeFormat();
+        options.precision = time_.writePrecision();
+        options.location = name;
+        writeParticleFields(dir.path(), store_, options, case_.startInfo.geometry);
+        writeTimeState(dir.path(), time_.state());
+        dir.commit();
+    }
+    lastWrite_ = name;
+    for (const auto& old : time_.written()) fs::remove_all(case_.layout.timePath(old));
+    stageSeconds_["write"] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <int D>
+void Solver<D>::report() {
+    const double clock = time_.elapsedClockTime();
+    const double span = time_.endTime() - time_.startTime();
+    const double done = span > 0 ? (time_.value() - time_.startTime()) / span : 1.0;
+    const double remaining = done > 0 ? clock * (1 - done) / done : -1;
+    log_ << "deltaT = " << time_.deltaT() << "\n"
+         << "Progress " << std::fixed << std::setprecision(1) << 100 * done << " %  estimated time left "
+         << formatSeconds(remaining) << std::defaultfloat << std::setprecision(6) << "\n"
+         << "ExecutionTime = " << time_.elapsedCpuTime() << " s  ClockTime = " << std::llround(clock) << " s\n\n";
+}
+
+template <int D>
+int Solver<D>::run() {
+    installStopHandlers();
+    functions_.step(store_, SampleTime{time_.value(), time_.index(), true});
+
+    log_ << "Starting time loop\n\n";
+    const auto loopStart = std::chrono::steady_clock::now();
+    long long steps = 0;
+    while (time_.running()) {
+        if (time_.readIfModified()) log_ << "Re-read system/controlDict\n";
+        if (stopSignal() != 0) time_.requestStop(StopAt::writeNow);
+
+        const double t0 = time_.value();
+        const double dt = time_.setDeltaT(stableDeltaT());
+        time_.advance();
+        const bool printing = time_.index() % logInterval_ == 0 || time_.writeTime() || !time_.running();
+        if (printing) log_ << "Time = " << time_.name() << "\n\n";
+
+        const auto start = std::chrono::steady_clock::now();
+        integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);
+        stageSeconds_["integrate"] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        checkState();
+        ++steps;
+
+        if (time_.writeTime()) write();
+        functions_.step(store_, SampleTime{time_.value(), time_.index(), time_.writeTime()});
+        if (printing) report();
+    }
+    functions_.end();
+
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+    log_ << "Steps: " << steps << ", particles: " << store_.size() << ", wall time " << wall << " s";
+    if (wall > 0 && steps > 0)
+        log_ << ", " << static_cast<double>(steps) * static_cast<double>(store_.size()) / wall / 1e6
+             << " million particle-steps/s";
+    log_ << "\nTime by stage (s, integrate includes the stages):";
+    for (const auto& [k, v] : stageSeconds_) log_ << " " << k << " " << v;
+    log_ << "\n\nEnd\n\n";
+
+    if (stopSignal() != 0) {
+        std::cerr << programName() << ": stopped by signal " << stopSignal() << " at time " << time_.name()
+                  << "; the state is written in " << (lastWrite_.empty() ? std::string("(nothing)") : lastWrite_)
+                  << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+template class Solver<1>;
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace era

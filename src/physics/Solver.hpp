@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   The explicit SPH solver loop of sphSolve. It owns the particle store, the packages declared
+///   in `constant/sphProperties`, the integrator of `system/sphSchemes`, the run time of
+///   `system/controlDict` and its function objects, and runs, each step:
+///
+///       dt from the packages' votes -> integrator step (evaluating the stages
+///       neighbours -> density -> equationOfState -> boundaries -> forces of every package)
+///       -> checks (a non-finite value stops the run with a diagnosis) -> function objects
+///       -> write the time directory (atomically) and purge old ones.
+///
+///   SIGINT and SIGTERM stop the run after the current step with a complete time directory
+///   written (stopAt writeNow), and the run then exits with status 1.
+///
+///   Dictionaries:
+///     constant/sphProperties (optional): `packages { name { type ...; ... } }`
+///     system/sphSchemes      (optional): `integrator leapfrog;`
+///     system/controlDict: the OpenFOAM keywords (see time/Time.hpp) plus
+///         `logInterval N;`  print the step report every N steps (default 1)
+///         `vtk on;`         VTK output at write times (default on; off = time directories only)
+
+#include "core/CommandLine.hpp"
+#include "core/Dictionary.hpp"
+#include "io/CaseLayout.hpp"
+#include "particles/ParticleStore.hpp"
+#include "physics/EvolvedFields.hpp"
+#include "physics/Integrator.hpp"
+#include "physics/Package.hpp"
+#include "postProcessing/FunctionObject.hpp"
+#include "time/Time.hpp"
+
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace era {
+
+/// Options of a run taken from the command line.
+struct SolverOptions {
+    bool functionObjects = true;
+    std::string startTime;  ///< -time T: start from this time (overrides startFrom)
+    bool latestTime = false;
+};
+
+/// Everything sphSolve needs that does not depend on the dimension.
+struct SolverCase {
+    SolverCase(const CommandLine& args);
+    CaseLayout layout;
+    Dictionary controlDict;
+    Dictionary sphProperties;
+    Dictionary sphSchemes;
+    SolverOptions options;
+    DictionaryReadOptions readOptions;
+    std::unique_ptr<Time> time;  ///< run time, positioned at the start time
+    ParticleSetsInfo startInfo;  ///< particleSets of the start time (gives the dimension)
+};
+
+template <int D>
+class Solver {
+public:
+    explicit Solver(SolverCase& sphCase, std::ostream& log);
+
+    /// Run to the end; returns the exit status (0, or 1 after a signal).
+    int run();
+
+    const ParticleStore<D>& store() const { return store_; }
+
+private:
+    void evaluate(double t);
+    double stableDeltaT() const;
+    void checkState() const;
+    void write();
+    void report();
+
+    SolverCase& case_;
+    std::ostream& log_;
+    Time& time_;
+    ParticleStore<D> store_;
+    EvolvedFields evolved_;
+    std::unique_ptr<Integrator<D>> integrator_;
+    std::vector<std::unique_ptr<Package<D>>> packages_;
+    FunctionObjectList<D> functions_;
+    bool ratesCurrent_ = false;
+    long long logInterval_ = 1;
+    std::string lastWrite_;
+    std::map<std::string, double> stageSeconds_;
+};
+
+/// Install SIGINT/SIGTERM handlers that request a clean stop; `stopSignal()` is the signal
+/// received (0 if none).
+void installStopHandlers();
+int stopSignal();
+
+}  // namespace era

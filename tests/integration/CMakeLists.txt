@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Integration tests drive the built utilities on temporary case directories outside the tree.
+set(eraEnvironment "ERA_BUILD_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};ERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# Every tutorial with a validation/validate script: copied outside the repository, run with its
+# own Allrun, then validated (without the ParaView rendering, which ./Allrun does).
+file(GLOB tutorialValidations ${PROJECT_SOURCE_DIR}/tutorials/*/*/validation/validate)
+foreach(validate ${tutorialValidations})
+    get_filename_component(validationDir ${validate} DIRECTORY)
+    get_filename_component(tutorialDir ${validationDir} DIRECTORY)
+    file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR}/tutorials ${tutorialDir})
+    string(REPLACE "/" "." name ${name})
+    add_test(NAME tutorial.${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${tutorialDir})
+    set_tests_properties(tutorial.${name} PROPERTIES LABELS tutorial ENVIRONMENT "${eraEnvironment}" TIMEOUT 900)
+endforeach()
+
+add_test(NAME integration.utilities.commandLineAndBadInput
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/utilities/testUtilities.py)
+set_tests_properties(integration.utilities.commandLineAndBadInput PROPERTIES
+                     LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)

@@ -1,0 +1,30 @@
+"""Open the case's .pvd in ParaView (headless, through etc/pvbatch) and render the last time.
+
+Usage: etc/pvbatch render.py CASE.pvd OUT.png
+Asserts the reader, the time steps, the particle count and the arrays before rendering.
+"""
+import sys
+
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, OpenDataFile, ResetCamera, SaveScreenshot, Show)
+
+pvd, png = sys.argv[1], sys.argv[2]
+reader = OpenDataFile(pvd)
+assert reader is not None, "ParaView found no reader for " + pvd
+assert reader.GetXMLName() == "PVDReader", reader.GetXMLName()
+times = list(reader.TimestepValues)
+assert len(times) > 1, f"only {len(times)} time steps"
+reader.UpdatePipeline(times[-1])
+points = reader.GetDataInformation().GetNumberOfPoints()
+assert points > 0, "no points at the last time"
+arrays = [a.GetName() for a in reader.PointData]
+assert "v" in arrays and "rho" in arrays, arrays
+view = GetActiveViewOrCreate("RenderView")
+view.ViewTime = times[-1]
+display = Show(reader, view)
+display.SetRepresentationType("Points")
+display.PointSize = 3
+ColorBy(display, ("POINTS", "v", "Magnitude"))
+display.RescaleTransferFunctionToDataRange(True)
+view.ResetCamera()
+SaveScreenshot(png, view, ImageResolution=[800, 500])
+print(f"ParaView: {pvd} has {len(times)} times and {points} points at t = {times[-1]}; rendered {png}")
