@@ -22,11 +22,16 @@
 ///     - `$:a/b` (top level, then '/' scoping) is accepted; v1912 accepts only `$:a.b`;
 ///     - after a duplicate in `#inputMode warn`, reading goes on (v1912 silently stops reading
 ///       the file there);
+///     - an undefined `$name;` in keyword position is an error (v1912 silently ignores it);
 ///     - integers are 64-bit (v1912 reads 3000000000 as a scalar);
 ///     - a word with unbalanced '(' is an error (v1912 only warns).
 ///   As in v1912: `#ifeq` compares numbers by kind and value (`#ifeq 1.0 1` is false), the first
-///   name of a '/' path is looked up in the current dictionary only (`$a/b`), a `FoamFile` header
-///   of an included file is dropped, and a stray `;` between entries is ignored.
+///   name of a '/' path is looked up in the current dictionary only (`$a/b`), `$name` in a value
+///   matches keywords literally while `$name;` in keyword position also matches patterns, a
+///   `FoamFile` header of an included file is dropped, and a stray `;` between entries is ignored.
+///   Checked beyond the golden tests: of the 169 dictionaries in v1912's etc/caseDicts and
+///   etc/templates that foamDictionary reads, 168 expand identically; the other relies on the
+///   ignored undefined `$p;`.
 ///
 /// Usage
 ///   DictionaryReadOptions opt;  opt.caseDir = caseDir;      // entry paths relative to the case

@@ -149,7 +149,8 @@ public:
                         SourceLocation{name, t.line, 0, name});
         Token brace;
         if (!src.next(brace) || !brace.isPunctuation('{'))
-            throw Error("problem while reading header: expected '{' after FoamFile", SourceLocation{name, t.line, 0, {}});
+            throw Error("problem while reading header: expected '{' after FoamFile",
+                        SourceLocation{name, t.line, 0, name});
         Dictionary header(join(name, "FoamFile"), name);
         header.startLine_ = t.line;
         readEntries(header, src, true, t.line, "FoamFile");
@@ -358,8 +359,12 @@ private:
 
     // ---- Macros ----------------------------------------------------------------------------
 
-    static const Entry* findNoMark(const Dictionary* d, const std::string& key) {
+    /// Macro lookup. As in OpenFOAM v1912, a `$name` in a value matches keywords literally
+    /// (`"inl.*" 5; x $inlet;` is an undefined variable), while `$name;` in keyword position
+    /// also matches patterns (`"(U|k)" {...} UFinal { $U; }` copies the pattern's dictionary).
+    static const Entry* findNoMark(const Dictionary* d, const std::string& key, bool patterns) {
         if (const Entry* e = d->findLocal(key)) return e;
+        if (!patterns) return nullptr;
         for (auto it = d->entries_.rbegin(); it != d->entries_.rend(); ++it) {
             if (!it->pattern_) continue;
             try {
@@ -370,14 +375,14 @@ private:
         return nullptr;
     }
 
-    static const Entry* findRecursive(const Dictionary* d, const std::string& key) {
+    static const Entry* findRecursive(const Dictionary* d, const std::string& key, bool patterns) {
         for (; d; d = d->parent_)
-            if (const Entry* e = findNoMark(d, key)) return e;
+            if (const Entry* e = findNoMark(d, key, patterns)) return e;
         return nullptr;
     }
 
     /// `a/b/c`, `../x`, `./x`: the first name in `d` itself (not its parents), as OpenFOAM does.
-    static const Entry* findSlashPath(const Dictionary* d, const std::string& path) {
+    static const Entry* findSlashPath(const Dictionary* d, const std::string& path, bool patterns) {
         std::size_t pos = 0;
         while (d && pos <= path.size()) {
             std::size_t slash = path.find('/', pos);
@@ -394,7 +399,7 @@ private:
                 if (last) return nullptr;
                 continue;
             }
-            const Entry* e = findNoMark(d, part);
+            const Entry* e = findNoMark(d, part, patterns);
             if (!e || last) return e;
             d = e->dict_.get();
         }
@@ -402,7 +407,7 @@ private:
     }
 
     /// Old `.` scoping: `fluid.rho`, `..x` (parent).
-    static const Entry* findDotPath(const Dictionary* d, const std::string& name) {
+    static const Entry* findDotPath(const Dictionary* d, const std::string& name, bool patterns) {
         std::size_t pos = 0;
         bool recursive = true;
         if (name[0] == '.') {
@@ -414,7 +419,7 @@ private:
             std::size_t dot = name.find('.', pos);
             if (dot == std::string::npos) dot = name.size();
             const std::string part = name.substr(pos, dot - pos);
-            const Entry* e = recursive ? findRecursive(d, part) : findNoMark(d, part);
+            const Entry* e = recursive ? findRecursive(d, part, patterns) : findNoMark(d, part, patterns);
             recursive = false;
             if (!e || dot >= name.size()) return e;
             d = e->dict_.get();
@@ -423,17 +428,18 @@ private:
         return nullptr;
     }
 
-    static const Entry* resolve(const Dictionary& scope, const std::string& name) {
+    static const Entry* resolve(const Dictionary& scope, const std::string& name, bool patterns = false) {
         if (name.empty()) return nullptr;
         if (name[0] == ':') {
             const Dictionary* top = &scope;
             while (top->parent_) top = top->parent_;
             const std::string rest = name.substr(1);
-            return rest.find('/') != std::string::npos ? findSlashPath(top, rest) : findDotPath(top, rest);
+            return rest.find('/') != std::string::npos ? findSlashPath(top, rest, patterns)
+                                                       : findDotPath(top, rest, patterns);
         }
-        if (name.find('/') != std::string::npos) return findSlashPath(&scope, name);
-        if (const Entry* e = findRecursive(&scope, name)) return e;
-        if (name.find('.') != std::string::npos) return findDotPath(&scope, name);
+        if (name.find('/') != std::string::npos) return findSlashPath(&scope, name, patterns);
+        if (const Entry* e = findRecursive(&scope, name, patterns)) return e;
+        if (name.find('.') != std::string::npos) return findDotPath(&scope, name, patterns);
         return nullptr;
     }
 
@@ -480,7 +486,7 @@ private:
 
     /// `$dict;` in keyword position: copy all entries of that dictionary here.
     void keywordVariable(Dictionary& dict, Source& src, const Token& t) {
-        const Entry* e = resolve(dict, t.text);
+        const Entry* e = resolve(dict, t.text, true);
         if (!e) throw undefinedVariable(dict, src, t, dict.path_);
         if (!e->dict_)
             throw Error("'$" + t.text + ";' inside a dictionary copies the entries of a dictionary, but '" + t.text +

@@ -2,6 +2,8 @@
 #include "io/ParticleFieldIO.hpp"
 
 #include "core/Error.hpp"
+#include "io/FoamBinaryDecoder.hpp"
+#include "io/FoamListReader.hpp"
 
 #include <zlib.h>
 
@@ -43,15 +45,6 @@ std::string className(FieldType type) {
     return "unknown";
 }
 
-/// Components of one value on disk (vectors and tensors are always 3D there).
-int componentsOnDisk(FieldType type) {
-    switch (type) {
-        case FieldType::Vector: return 3;
-        case FieldType::Tensor: return 9;
-        default: return 1;
-    }
-}
-
 FieldType fieldTypeFromName(const std::string& name) {
     if (name == "scalar") return FieldType::Scalar;
     if (name == "vector") return FieldType::Vector;
@@ -61,20 +54,13 @@ FieldType fieldTypeFromName(const std::string& name) {
 
 /// Which on-disk components of a D-dimensional value are padding (must be zero).
 std::vector<char> paddingMask(FieldType type, int D) {
-    std::vector<char> mask(static_cast<std::size_t>(componentsOnDisk(type)), 0);
+    std::vector<char> mask(static_cast<std::size_t>(foamComponents(type)), 0);
     if (type == FieldType::Vector)
         for (int k = D; k < 3; ++k) mask[static_cast<std::size_t>(k)] = 1;
     if (type == FieldType::Tensor)
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) mask[static_cast<std::size_t>(3 * r + c)] = (r >= D || c >= D);
     return mask;
-}
-
-std::string componentName(FieldType type, int k) {
-    static const char* xyz[] = {"x", "y", "z"};
-    if (type == FieldType::Vector) return xyz[k];
-    if (type == FieldType::Tensor) return std::string(xyz[k / 3]) + xyz[k % 3];
-    return "0";
 }
 
 std::string dimensionsText(const Dimensions& d) {
@@ -317,378 +303,11 @@ void readWholeFile(const fs::path& file, std::string& text) {
     if (!is) throw Error(str() << "cannot read field file \"" << file.string() << '"', fileLocation(file.string()));
 }
 
-/// Byte order and sizes from `arch "LSB;label=32;scalar=64"`.
-struct Arch {
-    bool littleEndian = true;
-    int labelBytes = 4;
-    int scalarBytes = 8;
-};
-
-Arch parseArch(const std::string& arch, const SourceLocation& where) {
-    Arch a;
-    std::size_t start = 0;
-    while (start <= arch.size()) {
-        std::size_t end = arch.find(';', start);
-        if (end == std::string::npos) end = arch.size();
-        std::string item = arch.substr(start, end - start);
-        item.erase(0, item.find_first_not_of(" \t"));
-        item.erase(item.find_last_not_of(" \t") + 1);
-        if (item == "LSB") {
-            a.littleEndian = true;
-        } else if (item == "MSB") {
-            a.littleEndian = false;
-        } else if (item == "label=32" || item == "label=64") {
-            a.labelBytes = item == "label=32" ? 4 : 8;
-        } else if (item == "scalar=32" || item == "scalar=64") {
-            a.scalarBytes = item == "scalar=32" ? 4 : 8;
-        } else if (!item.empty()) {
-            throw Error(str() << "unsupported arch \"" << arch << "\" ('" << item
-                              << "'): eraSPH reads LSB or MSB, label=32|64, scalar=32|64",
-                        where);
-        }
-        start = end + 1;
-    }
-    return a;
-}
-
-/// Receives parsed values in file order, in runs of whole values (`ncomp` components each).
-class ValueSink {
-public:
-    virtual ~ValueSink() = default;
-    /// `count` values, `ncomp * count` doubles, the first being value number `first`.
-    virtual void reals(std::size_t first, const double* v, std::size_t count) = 0;
-    virtual void labels(std::size_t first, const std::int64_t* v, std::size_t count) = 0;
-};
-
-/// Values per run handed to a sink (small enough to stay in cache, large enough to amortise).
-constexpr std::size_t runLength = 4096;
-
-/// The list after the FoamFile header, parsed from memory: ascii (with or without a count, `N{v}`
-/// uniform, `List<T>` prefix, comments) or the ascii count and '(' that open a binary list.
-class BodyReader {
-public:
-    BodyReader(std::string_view text, std::size_t offset, int line, std::string file, FieldType type,
-               std::vector<char> padding, std::string what)
-        : begin_(text.data()), p_(text.data() + offset), end_(text.data() + text.size()), line_(line),
-          file_(std::move(file)), type_(type), ncomp_(componentsOnDisk(type)), padding_(std::move(padding)),
-          what_(std::move(what)) {}
-
-    void readAscii(Index expected, ValueSink& sink);
-
-    /// Read the count (checked against `expected`) and the '(' of a binary list. Returns the count;
-    /// `offset()` is then the byte offset of the first raw byte. `bare` is set for OpenFOAM's
-    /// empty binary list, a count of 0 with no parentheses.
-    Index openBinary(Index expected, bool& bare);
-    /// After the raw bytes: the closing ')' and nothing but comments.
-    void closeBinary(Index count, std::size_t bytes);
-
-    std::size_t offset() const { return static_cast<std::size_t>(p_ - begin_); }
-    int line() const { return line_; }
-
-    [[noreturn]] void fail(const std::string& message) const { failAt(message, line_); }
-    [[noreturn]] void failAt(const std::string& message, int line) const {
-        throw Error(message + " in " + what_, fileLocation(file_, line));
-    }
-
-private:
-    void skipSpace() {
-        while (p_ < end_) {
-            const char c = *p_;
-            if (c == '\n') {
-                ++line_;
-                ++p_;
-            } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
-                ++p_;
-            } else if (c == '/' && p_ + 1 < end_ && p_[1] == '/') {
-                while (p_ < end_ && *p_ != '\n') ++p_;
-            } else if (c == '/' && p_ + 1 < end_ && p_[1] == '*') {
-                p_ += 2;
-                while (p_ < end_ && !(*p_ == '*' && p_ + 1 < end_ && p_[1] == '/')) {
-                    if (*p_ == '\n') ++line_;
-                    ++p_;
-                }
-                p_ = p_ < end_ ? p_ + 2 : end_;
-            } else {
-                break;
-            }
-        }
-    }
-
-    static bool isDelimiter(char c) {
-        return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '(' || c == ')' || c == '{' || c == '}' ||
-               c == ';' || c == '/' || c == '\f' || c == '\v';
-    }
-
-    /// The token at `from`, for messages.
-    std::string tokenAt(const char* from) const {
-        if (from >= end_) return "end of file";
-        if (*from == '(' || *from == ')' || *from == '{' || *from == '}' || *from == ';')
-            return std::string("punctuation '") + *from + "'";
-        const char* e = from;
-        while (e < end_ && !isDelimiter(*e) && e - from < 40) ++e;
-        std::string token(from, e);
-        for (char& c : token)
-            if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
-        return "'" + token + "'";
-    }
-
-    void expect(char c, const char* context) {
-        skipSpace();
-        if (p_ >= end_) fail(str() << "truncated file: unexpected end of file, expected '" << c << "' " << context);
-        if (*p_ != c) fail(str() << "expected '" << c << "' " << context << ", found " << tokenAt(p_));
-        ++p_;
-    }
-
-    double readReal(Index item, int k) {
-        skipSpace();
-        if (p_ >= end_) fail(str() << "truncated file: unexpected end of file while reading value " << item);
-        const char* start = p_;
-        if (*p_ == '+') ++p_;
-        double v = 0;
-        const auto r = std::from_chars(p_, end_, v);
-        if (r.ec == std::errc::result_out_of_range) {
-            // from_chars refuses what underflows or overflows; strtod rounds it (to 0 or inf).
-            char* e = nullptr;
-            v = std::strtod(p_, &e);
-            if (e != r.ptr) fail(str() << "expected a number, found " << tokenAt(start));
-        } else if (r.ec != std::errc()) {
-            fail(str() << "expected a number, found " << tokenAt(start));
-        }
-        if (r.ptr < end_ && !isDelimiter(*r.ptr)) fail(str() << "expected a number, found " << tokenAt(start));
-        p_ = r.ptr;
-        if (padding_[static_cast<std::size_t>(k)] && v != 0) outOfPlane(item, k, v);
-        return v;
-    }
-
-    std::int64_t readLabel() {
-        skipSpace();
-        if (p_ >= end_) fail("truncated file: unexpected end of file while reading a label");
-        const char* start = p_;
-        if (*p_ == '+') ++p_;
-        std::int64_t v = 0;
-        const auto r = std::from_chars(p_, end_, v);
-        if (r.ec != std::errc() || (r.ptr < end_ && !isDelimiter(*r.ptr)))
-            fail(str() << "expected an integer label, found " << tokenAt(start));
-        p_ = r.ptr;
-        return v;
-    }
-
-    [[noreturn]] void outOfPlane(Index item, int k, double v) const {
-        fail(str() << "particle " << item << " has a non-zero " << componentName(type_, k) << " component (" << v
-                   << "): the particle is out of plane; the case has fewer than 3 dimensions and unused "
-                      "components must be zero");
-    }
-
-    /// One value into the run buffers.
-    void readItem(Index item) {
-        if (type_ == FieldType::Label) {
-            labels_.push_back(readLabel());
-        } else if (ncomp_ == 1) {
-            reals_.push_back(readReal(item, 0));
-        } else {
-            expect('(', "at the start of a value");
-            for (int k = 0; k < ncomp_; ++k) reals_.push_back(readReal(item, k));
-            expect(')', "at the end of a value");
-        }
-    }
-
-    /// Hand the buffered run to the sink.
-    void flush(ValueSink& sink) {
-        const std::size_t n = type_ == FieldType::Label ? labels_.size() : reals_.size() / ncomp_;
-        if (n == 0) return;
-        if (type_ == FieldType::Label)
-            sink.labels(flushed_, labels_.data(), n);
-        else
-            sink.reals(flushed_, reals_.data(), n);
-        flushed_ += n;
-        labels_.clear();
-        reals_.clear();
-    }
-
-    void checkCount(Index count, Index expected, int line) const {
-        if (count != expected)
-            failAt(str() << "wrong number of values: the list has " << count << " values but the set has "
-                         << expected << " particles",
-                   line);
-    }
-
-    /// Optional count before the list (`N(`); -1 if absent.
-    Index readCount() {
-        skipSpace();
-        if (p_ >= end_) fail("truncated file: no list after the header");
-        if (*p_ == 'L' && std::string_view(p_, static_cast<std::size_t>(end_ - p_)).starts_with("List<")) {
-            while (p_ < end_ && *p_ != '>') ++p_;  // `List<scalar>` prefix
-            if (p_ < end_) ++p_;
-            skipSpace();
-        }
-        if (p_ < end_ && *p_ >= '0' && *p_ <= '9') {
-            long long n = 0;
-            const auto r = std::from_chars(p_, end_, n);
-            if (r.ec != std::errc() || (r.ptr < end_ && !isDelimiter(*r.ptr)))
-                fail(str() << "expected the number of values, found " << tokenAt(p_));
-            p_ = r.ptr;
-            return n;
-        }
-        return -1;
-    }
-
-    void checkRest() {
-        skipSpace();
-        if (p_ < end_) fail(str() << "unexpected " << tokenAt(p_) << " after the end of the list");
-    }
-
-    const char* begin_;
-    const char* p_;
-    const char* end_;
-    int line_;
-    std::string file_;
-    FieldType type_;
-    int ncomp_;
-    std::vector<char> padding_;
-    std::string what_;
-    std::vector<double> reals_;
-    std::vector<std::int64_t> labels_;
-    std::size_t flushed_ = 0;
-};
-
-void BodyReader::readAscii(Index expected, ValueSink& sink) {
-    const Index count = readCount();
-    const int countLine = line_;
-    if (count >= 0) checkCount(count, expected, countLine);
-    reals_.reserve(runLength * static_cast<std::size_t>(ncomp_));
-    labels_.reserve(runLength);
-
-    skipSpace();
-    if (p_ >= end_) fail("truncated file: unexpected end of file, expected '(' to open the list");
-    if (*p_ == '{') {
-        if (count < 0) fail("a uniform list N{value} needs its count N");
-        ++p_;
-        readItem(0);
-        expect('}', "closing the uniform list");
-        const std::vector<double> one = reals_;
-        const std::vector<std::int64_t> oneLabel = labels_;
-        reals_.clear();
-        labels_.clear();
-        for (Index i = 0; i < count; ++i) {
-            reals_.insert(reals_.end(), one.begin(), one.end());
-            labels_.insert(labels_.end(), oneLabel.begin(), oneLabel.end());
-            if ((i + 1) % static_cast<Index>(runLength) == 0) flush(sink);
-        }
-        flush(sink);
-        checkRest();
-        return;
-    }
-    if (*p_ != '(') fail(str() << "expected '(' to open the list, found " << tokenAt(p_));
-    ++p_;
-    Index items = 0;
-    while (true) {
-        skipSpace();
-        if (p_ >= end_)
-            fail(str() << "truncated file: unexpected end of file after " << items << " of "
-                       << (count >= 0 ? count : expected) << " values");
-        if (*p_ == ')') {
-            if (count >= 0 && items != count)
-                fail(str() << "the list ends after " << items << " values but its count is " << count);
-            ++p_;
-            break;
-        }
-        if (items == (count >= 0 ? count : expected)) {
-            if (count >= 0) fail(str() << "expected ')' after " << count << " values, found " << tokenAt(p_));
-            fail(str() << "wrong number of values: the list has more values than the " << expected
-                       << " particles of the set");
-        }
-        readItem(items);
-        ++items;
-        if (static_cast<std::size_t>(items) % runLength == 0) flush(sink);
-    }
-    flush(sink);
-    if (count < 0) checkCount(items, expected, line_);
-    checkRest();
-}
-
-Index BodyReader::openBinary(Index expected, bool& bare) {
-    bare = false;
-    const Index count = readCount();
-    const int countLine = line_;
-    if (count < 0) fail(str() << "expected the number of values before the binary list, found " << tokenAt(p_));
-    checkCount(count, expected, countLine);
-    skipSpace();
-    if (p_ >= end_ && count == 0) {
-        bare = true;  // OpenFOAM writes a bare `0` for an empty binary list
-        return 0;
-    }
-    if (p_ >= end_) fail(str() << "truncated file: unexpected end of file, expected '(' and " << count << " binary values");
-    if (*p_ != '(') fail(str() << "expected '(' to open the binary list, found " << tokenAt(p_));
-    ++p_;
-    return count;
-}
-
-void BodyReader::closeBinary(Index count, std::size_t bytes) {
-    if (p_ >= end_ || *p_ != ')')
-        fail(str() << "expected ')' after the " << bytes << " bytes of " << count
-                   << " binary values, found " << (p_ >= end_ ? std::string("end of file") : std::string("another byte"))
-                   << " (wrong count or arch?)");
-    ++p_;
-    checkRest();
-}
-
-/// Converts raw binary values (any arch) into doubles / int64 and hands them to a sink in runs.
-class BinaryDecoder {
-public:
-    BinaryDecoder(FieldType type, const Arch& arch, ValueSink& sink)
-        : label_(type == FieldType::Label), ncomp_(static_cast<std::size_t>(componentsOnDisk(type))),
-          width_(static_cast<std::size_t>(label_ ? arch.labelBytes : arch.scalarBytes)),
-          swap_(arch.littleEndian != (std::endian::native == std::endian::little)), sink_(sink) {}
-
-    std::size_t bytesPerValue() const { return ncomp_ * width_; }
-
-    /// `count` whole values starting at value `first`, raw bytes at `src`.
-    void decode(const char* src, std::size_t first, std::size_t count) {
-        while (count > 0) {
-            const std::size_t n = std::min(count, runLength);
-            const std::size_t scalars = n * ncomp_;
-            if (label_) {
-                labels_.resize(scalars);
-                for (std::size_t j = 0; j < scalars; ++j)
-                    labels_[j] = width_ == 4 ? load<std::int32_t>(src, j) : load<std::int64_t>(src, j);
-                sink_.labels(first, labels_.data(), n);
-            } else {
-                reals_.resize(scalars);
-                if (width_ == 8 && !swap_)
-                    std::memcpy(reals_.data(), src, scalars * 8);
-                else
-                    for (std::size_t j = 0; j < scalars; ++j)
-                        reals_[j] = width_ == 4 ? double(load<float>(src, j)) : load<double>(src, j);
-                sink_.reals(first, reals_.data(), n);
-            }
-            src += scalars * width_;
-            first += n;
-            count -= n;
-        }
-    }
-
-private:
-    template <class T>
-    T load(const char* src, std::size_t j) const {
-        T v;
-        std::memcpy(&v, src + j * sizeof(T), sizeof(T));
-        return swap_ ? byteSwap(v) : v;
-    }
-
-    bool label_;
-    std::size_t ncomp_;
-    std::size_t width_;
-    bool swap_;
-    ValueSink& sink_;
-    std::vector<double> reals_;
-    std::vector<std::int64_t> labels_;
-};
-
 /// Puts values into the set's range of a store field, checking that padding components are zero.
 template <int D>
 class StoreSink final : public ValueSink {
 public:
-    StoreSink(ParticleStore<D>& store, const FieldInfo& info, const ParticleSet& set, const BodyReader& reader)
+    StoreSink(ParticleStore<D>& store, const FieldInfo& info, const ParticleSet& set, const FoamListReader& reader)
         : store_(store), info_(info), begin_(static_cast<std::size_t>(set.begin)), reader_(reader),
           padding_(paddingMask(info.type, D)) {}
 
@@ -732,7 +351,7 @@ public:
 
 private:
     [[noreturn]] void outOfPlane(std::size_t item, int k, double v) const {
-        reader_.failAt(str() << "particle " << item << " has a non-zero " << componentName(info_.type, k)
+        reader_.failAt(str() << "particle " << item << " has a non-zero " << foamComponentName(info_.type, k)
                              << " component (" << v
                              << "): the particle is out of plane; the case has fewer than 3 dimensions and unused "
                                 "components must be zero",
@@ -742,7 +361,7 @@ private:
     ParticleStore<D>& store_;
     const FieldInfo& info_;
     std::size_t begin_;
-    const BodyReader& reader_;
+    const FoamListReader& reader_;
     std::vector<char> padding_;
 };
 
@@ -802,21 +421,21 @@ void readFieldFile(const fs::path& file, ParticleStore<D>& store, const FieldInf
 
     if (!binary) {
         if (!whole) readWholeFile(file, text);
-        BodyReader reader(text, offset, line, name, info.type, paddingMask(info.type, D), what);
+        FoamListReader reader(text, offset, line, name, info.type, paddingMask(info.type, D), what);
         StoreSink<D> sink(store, info, set, reader);
         reader.readAscii(set.size(), sink);
         return;
     }
 
-    Arch arch;
-    if (header.found("arch")) arch = parseArch(header.get<std::string>("arch"), header.where("arch"));
-    BodyReader opening(text, offset, line, name, info.type, paddingMask(info.type, D), what);
+    FoamArch arch;
+    if (header.found("arch")) arch = parseFoamArch(header.get<std::string>("arch"), header.where("arch"));
+    FoamListReader opening(text, offset, line, name, info.type, paddingMask(info.type, D), what);
     StoreSink<D> sink(store, info, set, opening);
     bool bare = false;
     const Index count = opening.openBinary(set.size(), bare);
     if (bare) return;
     sink.line = opening.line();
-    BinaryDecoder decoder(info.type, arch, sink);
+    FoamBinaryDecoder decoder(info.type, arch, sink);
     const std::size_t n = static_cast<std::size_t>(count);
     const std::size_t bytes = n * decoder.bytesPerValue();
     const std::size_t dataStart = opening.offset();
@@ -831,10 +450,10 @@ void readFieldFile(const fs::path& file, ParticleStore<D>& store, const FieldInf
         tail.assign(text, dataStart + bytes);
     } else {
         is.seekg(static_cast<std::streamoff>(dataStart), std::ios::beg);
-        const std::size_t perRun = runLength * decoder.bytesPerValue();
+        const std::size_t perRun = foamRunLength * decoder.bytesPerValue();
         raw.resize(perRun);
         for (std::size_t done = 0; done < n;) {
-            const std::size_t m = std::min(runLength, n - done);
+            const std::size_t m = std::min(foamRunLength, n - done);
             is.read(raw.data(), static_cast<std::streamsize>(m * decoder.bytesPerValue()));
             if (!is) opening.fail(str() << "cannot read the binary values of \"" << name << '"');
             decoder.decode(raw.data(), done, m);
@@ -844,7 +463,7 @@ void readFieldFile(const fs::path& file, ParticleStore<D>& store, const FieldInf
         is.read(tail.data(), static_cast<std::streamsize>(tail.size()));
         if (!is) opening.fail(str() << "cannot read the end of \"" << name << '"');
     }
-    BodyReader closing(tail, 0, opening.line(), name, info.type, paddingMask(info.type, D), what);
+    FoamListReader closing(tail, 0, opening.line(), name, info.type, paddingMask(info.type, D), what);
     closing.closeBinary(count, bytes);
 }
 

@@ -264,7 +264,7 @@ void Time::selectStart(const Dictionary& dict) {
     requestedDeltaT_ = deltaT_;
     lastWrittenName_ = startTimeName_;
     lastWrittenValue_ = value_;
-    writeIndex_ = 0;
+    resetWriteIndex();  // the start time's own write interval counts as written
     writeTime_ = false;
     stopRequested_ = false;
 }
@@ -277,7 +277,7 @@ std::string Time::timeName(double t) const { return formatTimeName(t, timeFormat
 
 double Time::nextWriteTime() const {
     if (writeControl_ != WriteControl::runTime && writeControl_ != WriteControl::adjustableRunTime) return great;
-    return startTime_ + static_cast<double>(writeIndex_ + 1) * writeInterval_;
+    return static_cast<double>(writeIndex_ + 1) * writeInterval_;
 }
 
 bool Time::endReached(double t) const {
@@ -369,7 +369,7 @@ bool Time::isWriteStep() {
         case WriteControl::timeStep: return index_ % static_cast<long long>(writeInterval_) == 0;
         case WriteControl::runTime:
         case WriteControl::adjustableRunTime: {
-            const auto k = static_cast<long long>(std::floor((value_ - startTime_) / writeInterval_ + onMultipleTolerance));
+            const auto k = static_cast<long long>(std::floor(value_ / writeInterval_ + onMultipleTolerance));
             if (k > writeIndex_) {
                 writeIndex_ = k;
                 return true;
@@ -396,7 +396,7 @@ void Time::resetWriteIndex() {
         case WriteControl::timeStep: writeIndex_ = 0; break;
         case WriteControl::runTime:
         case WriteControl::adjustableRunTime:
-            writeIndex_ = static_cast<long long>(std::floor((value_ - startTime_) / writeInterval_ + onMultipleTolerance));
+            writeIndex_ = static_cast<long long>(std::floor(value_ / writeInterval_ + onMultipleTolerance));
             break;
         case WriteControl::cpuTime: writeIndex_ = static_cast<long long>(std::floor(elapsedCpuTime() / writeInterval_)); break;
         case WriteControl::clockTime:

@@ -47,12 +47,14 @@
 ///   Write times.
 ///     timeStep           every writeInterval steps, counted by the global step index (as
 ///                        OpenFOAM), so a restarted run writes at the same steps;
-///     runTime            the first step at or past each startTime + k*writeInterval;
+///     runTime            the first step at or past each k*writeInterval;
 ///     adjustableRunTime  the same multiples, but the step is shortened to land on them exactly
 ///                        (the time is then set to the multiple itself, free of round-off);
 ///     cpuTime, clockTime every writeInterval seconds of process cpu / wall time.
-///   A time within 1e-9*writeInterval of a multiple counts as on it. The grid of multiples starts
-///   at the start time of this run, as in OpenFOAM.
+///   A time within 1e-9*writeInterval of a multiple counts as on it. The grid of multiples is
+///   absolute (k*writeInterval from time 0, whatever the start time): OpenFOAM counts from the
+///   start time of the run instead, which makes a restarted run step differently from an
+///   uninterrupted one; on the absolute grid a restart reproduces it bit for bit.
 ///
 ///   Step control (setDeltaT). dt -> min(dt, maxDeltaT) (with adjustTimeStep off: the controlDict
 ///   deltaT, whatever dt is). Then, for each target ahead -- the next write time

@@ -235,6 +235,15 @@ TEST(Dictionary, Macros) {
     unsetenv("ERA_TEST_MACRO");
 }
 
+TEST(Dictionary, MacroPatternsOnlyInKeywordPosition) {
+    // as v1912: '$U;' copies the dictionary of a matching pattern, '$inlet' in a value does not match
+    const Dictionary d = read("solvers { \"(U|k)\" { tol 1e-6; } UFinal { $U; relTol 0; } }\n");
+    EXPECT_DOUBLE_EQ(d.subDict("solvers").subDict("UFinal").get<Real>("tol"), 1e-6);
+    EXPECT_THROW(read("\"inl.*\" 5;\nx $inlet;\n"), Error);
+    // v1912 silently ignores an undefined '$p;' in keyword position; eraSPH reports it
+    EXPECT_THROW(read("a { $p; }\n"), Error);
+}
+
 TEST(Dictionary, MacroValuesKeepTheirOwnLines) {
     const Dictionary d = read("a abc;\n\nb $a;\n");
     try {

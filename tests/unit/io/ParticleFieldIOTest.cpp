@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/ParticleFieldIO.hpp"
 
+#include "io/AtomicDirectory.hpp"
+
 #include "IoTestSupport.hpp"
 #include "core/Error.hpp"
 
@@ -204,6 +206,23 @@ TEST(ParticleFieldIO, binaryLayout) {
     labelBody.append(reinterpret_cast<const char*>(labels), sizeof labels);
     labelBody += ")";
     EXPECT_NE(ids.find(labelBody), std::string::npos);
+}
+
+TEST(ParticleFieldIO, locationDefaultsToTheTimeNameEvenInAnAtomicDirectory) {
+    ScratchDir scratch;
+    const auto store = era::test::makeStore<1>(2, 2);
+    {
+        AtomicDirectory dir(scratch / "0.005");
+        writeParticleFields(dir.path(), store, FieldWriteOptions{});
+        dir.commit();
+    }
+    const std::string x = era::test::readText(scratch / "0.005" / "particles" / "plate" / "x");
+    EXPECT_NE(x.find("\"0.005/particles/plate\""), std::string::npos);
+    const std::string sets = era::test::readText(scratch / "0.005" / "particles" / "particleSets");
+    EXPECT_NE(sets.find("\"0.005/particles\""), std::string::npos);
+    ParticleStore<1> back;
+    readParticleFields(scratch / "0.005", back);
+    expectSameStores(store, back, 0);
 }
 
 TEST(ParticleFieldIO, registeredFieldsAreFilledAndChecked) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/ParticleFieldIO.hpp"
+#include "io/VtkWriter.hpp"
 
 #include "IoTestSupport.hpp"
 
@@ -64,6 +65,13 @@ TEST(ParticleFieldIOTiming, millionParticles2DBinary) {
     EXPECT_EQ(back.scalar("rho"), store.scalar("rho"));
     EXPECT_EQ(back.label("id"), store.label("id"));
     EXPECT_LT(write + read, 10.0);
+
+    t0 = std::chrono::steady_clock::now();
+    writeVtkSet(scratch / "VTK" / "plate_000000.vtp", store, store.sets()[0], 0.001);
+    const double vtk = secondsSince(t0);
+    std::cout << "[ timing ] 1e6 2D particles, VTK .vtp appended raw + zlib: write " << vtk << " s ("
+              << fs::file_size(scratch / "VTK" / "plate_000000.vtp") / 1e6 << " MB)\n";
+    EXPECT_LT(vtk, 20.0);
 }
 
 TEST(ParticleFieldIOTiming, millionVectorsAscii) {

@@ -172,3 +172,32 @@ TEST(VtkWriter, emptySetAndErrors) {
     noPositions.addSet("a", "b", 2);
     EXPECT_THROW(writeVtkSet(scratch / "a.vtp", noPositions, noPositions.set("a"), 0.0), Error);
 }
+
+TEST(VtkWriter, manyCompressedBlocksReadBackExactly) {
+    ScratchDir scratch;
+    auto store = era::test::makeStore<3>(1, 30000, 11);  // v: 720 kB, S: 2.2 MB, several zlib blocks each
+    const ParticleSet& set = store.set("plate");
+    const fs::path file = scratch / "p.vtp";
+    writeVtkSet(file, store, set, 1.0);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* pd = reader->GetOutput();
+    ASSERT_EQ(pd->GetNumberOfPoints(), set.size());
+    vtkDataArray* S = pd->GetPointData()->GetArray("S");
+    vtkDataArray* rho = pd->GetPointData()->GetArray("rho");
+    ASSERT_NE(S, nullptr);
+    ASSERT_NE(rho, nullptr);
+    std::size_t mismatches = 0;
+    for (vtkIdType i = 0; i < set.size(); ++i) {
+        const auto k = static_cast<std::size_t>(set.begin + i);
+        if (rho->GetComponent(i, 0) != store.scalar("rho")[k]) ++mismatches;
+        for (int c = 0; c < 9; ++c)
+            if (S->GetComponent(i, c) != store.tensor("S")[k](c / 3, c % 3)) ++mismatches;
+        double p[3];
+        pd->GetPoint(i, p);
+        for (int c = 0; c < 3; ++c)
+            if (p[c] != store.vector("x")[k][c]) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0u);
+}

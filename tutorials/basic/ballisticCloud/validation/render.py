@@ -5,7 +5,8 @@ Asserts the reader, the time steps, the particle count and the arrays before ren
 """
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, OpenDataFile, ResetCamera, SaveScreenshot, Show)
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetScalarBar, GetColorTransferFunction, OpenDataFile,
+                             Render, SaveScreenshot, Show)
 
 pvd, png = sys.argv[1], sys.argv[2]
 reader = OpenDataFile(pvd)
@@ -25,6 +26,10 @@ display.SetRepresentationType("Points")
 display.PointSize = 3
 ColorBy(display, ("POINTS", "v", "Magnitude"))
 display.RescaleTransferFunctionToDataRange(True)
-view.ResetCamera()
+display.SetScalarBarVisibility(view, True)
+GetScalarBar(GetColorTransferFunction("v"), view).Title = "|v| (m/s)"
+Render(view)
+view.ResetCamera(False)
+Render(view)
 SaveScreenshot(png, view, ImageResolution=[800, 500])
 print(f"ParaView: {pvd} has {len(times)} times and {points} points at t = {times[-1]}; rendered {png}")
