@@ -80,6 +80,10 @@ template <int D>
 Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     : case_(sphCase), log_(log), time_(*sphCase.time) {
     const fs::path startDir = case_.layout.timePath(time_.startTimeName());
+    if (time_.writeCompression())
+        warning("writeCompression is not supported for particle field files: they are written uncompressed "
+                "(the VTK output is zlib-compressed)",
+                case_.controlDict.where("writeCompression"));
     logInterval_ = std::max(1LL, case_.controlDict.getOrDefault<long long>("logInterval", 1));
 
     // Fields: integrator first, then each package, then whatever the start time holds.

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
         args.addTimeSelection();
         args.addFunctionObjectSwitch();
         args.addOption("func", "NAME", "function object to run: an entry of controlDict/functions or a type", true);
+        args.addSwitch("overwrite", "replace postProcessing/<name>/<startTime> output that already exists");
         args.parse(argc, argv);
         era::printHeader(std::cout, args);
 
@@ -86,6 +87,21 @@ int main(int argc, char** argv) {
         const auto all = layout.times();
         const auto times = era::selectTimes(all, args.value("time"), args.found("latestTime"), args.found("noZero"));
         if (times.empty()) throw era::Error("no time directories selected in " + layout.root().string());
+
+        // A run's function-object histories are sampled every few steps; rewriting them from the
+        // stored times would lose that, so existing output is replaced only when asked.
+        if (!args.found("overwrite")) {
+            std::vector<std::string> existing;
+            for (const auto& name : functions.dictKeys()) {
+                const auto& fo = functions.subDict(name);
+                if (fo.found("type") && fo.get<std::string>("type") == "vtk") continue;
+                const auto dir = layout.postProcessing() / name / times.front().name;
+                if (std::filesystem::exists(dir)) existing.push_back(layout.relative(dir));
+            }
+            if (!existing.empty())
+                throw era::Error("function-object output exists already in " + era::joinChoices(existing) +
+                                 "; pass -overwrite to replace it, or select other times");
+        }
 
         const int precision = static_cast<int>(controlDict.getOrDefault<long long>("writePrecision", 6));
         switch (era::readParticleSetsInfo(layout.timePath(times.front().name)).dimension) {

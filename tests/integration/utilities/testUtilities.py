@@ -269,6 +269,12 @@ class RunControl(unittest.TestCase):
         self.assertEqual(len(rows), 6)
         p = run("sphPostProcess", "-func", "vtk", "-latestTime", case=case.root, check=0)
         self.assertIn("Time = 1", p.stdout)
+        # output that exists already is kept unless -overwrite is given
+        p = run("sphPostProcess", "-func", "discAverage", "-time", "0.5:1", case=case.root)
+        show("sphPostProcess over existing output", p)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("-overwrite", p.stderr)
+        run("sphPostProcess", "-func", "discAverage", "-time", "0.5:1", "-overwrite", case=case.root, check=0)
 
 
 if __name__ == "__main__":
