@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -429,11 +430,22 @@ void readFieldFile(const fs::path& file, ParticleStore<D>& store, const FieldInf
 
     FoamArch arch;
     if (header.found("arch")) arch = parseFoamArch(header.get<std::string>("arch"), header.where("arch"));
-    FoamListReader opening(text, offset, line, name, info.type, paddingMask(info.type, D), what);
-    StoreSink<D> sink(store, info, set, opening);
+    std::optional<FoamListReader> reader;
     bool bare = false;
-    const Index count = opening.openBinary(set.size(), bare);
+    Index count = 0;
+    try {
+        reader.emplace(text, offset, line, name, info.type, paddingMask(info.type, D), what);
+        count = reader->openBinary(set.size(), bare);
+    } catch (const Error&) {
+        if (whole) throw;
+        readWholeFile(file, text);  // the count was beyond the first chunk (long comments?)
+        whole = true;
+        reader.emplace(text, offset, line, name, info.type, paddingMask(info.type, D), what);
+        count = reader->openBinary(set.size(), bare);
+    }
     if (bare) return;
+    const FoamListReader& opening = *reader;
+    StoreSink<D> sink(store, info, set, opening);
     sink.line = opening.line();
     FoamBinaryDecoder decoder(info.type, arch, sink);
     const std::size_t n = static_cast<std::size_t>(count);

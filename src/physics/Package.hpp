@@ -35,7 +35,9 @@ std::string stageName(Stage stage);
 
 /// Set-up information a package may need beyond its own dictionary.
 struct PackageContext {
-    std::string geometry;  ///< "planar" or "axisymmetric" for 2D; empty otherwise
+    std::string geometry;                  ///< "planar" or "axisymmetric" for 2D; empty otherwise
+    double maxCo = 0.3;                    ///< Courant number (controlDict maxCo)
+    const Dictionary* materials = nullptr; ///< constant/materialProperties, if the case has one
 };
 
 template <int D>
@@ -56,6 +58,9 @@ public:
     virtual void registerFields(ParticleStore<D>& store, EvolvedFields& evolved) = 0;
     /// Once, after the initial fields have been read.
     virtual void initialise(ParticleStore<D>& /*store*/) {}
+    /// Before each step, outside the integrator: the one place where a package may reorder or
+    /// remove particles (spatial re-sorting).
+    virtual void beginStep(ParticleStore<D>& /*store*/) {}
     /// The stages this package takes part in.
     virtual std::vector<Stage> stages() const = 0;
     /// Contribute to `stage` at time t (rate fields are summed into).

@@ -52,6 +52,8 @@ SolverCase::SolverCase(const CommandLine& args) : layout(args.caseDir()) {
     controlDict = Dictionary::readFile(layout.system("controlDict"), readOptions);
     sphProperties = readOptional(layout.constant("sphProperties"), "constant/sphProperties", readOptions);
     sphSchemes = readOptional(layout.system("sphSchemes"), "system/sphSchemes", readOptions);
+    materialProperties =
+        readOptional(layout.constant("materialProperties"), "constant/materialProperties", readOptions);
     options.functionObjects = !args.found("noFunctionObjects");
     options.latestTime = args.found("latestTime");
     options.startTime = args.value("time");
@@ -92,7 +94,9 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     store_.addScalarField("m", Dimensions::mass(), true, "mass");
     store_.addLabelField("id", true, "particle number at set-up");
 
-    PackageContext context{case_.startInfo.geometry};
+    PackageContext context{case_.startInfo.geometry, time_.maxCo(),
+                           fs::exists(case_.layout.constant("materialProperties")) ? &case_.materialProperties
+                                                                                   : nullptr};
     if (const Dictionary* packages = case_.sphProperties.findDict("packages")) {
         for (const auto& key : packages->dictKeys()) {
             packages_.push_back(Package<D>::New(key, packages->subDict(key), context));
@@ -103,16 +107,20 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
                     case_.sphProperties.where("packages"));
     }
 
-    // Rate fields are restored from a restart directory when present, so that the run resumes
-    // exactly where it stopped; at the first start they are computed.
+    // The state eraCaseSetup writes is required; everything else (rates, pressure, sound speed,
+    // ...) is read when present, so that a restart resumes exactly where the run stopped, and
+    // computed by the first evaluation otherwise.
+    const std::vector<std::string> required{"x", "v", "m", "id", "rho", "e", "h"};
+    std::vector<std::string> optional;
+    for (const auto& f : store_.fields())
+        if (std::find(required.begin(), required.end(), f.name) == required.end()) optional.push_back(f.name);
+    readParticleFields(startDir, store_, optional);
     std::vector<std::string> rates{"dvdt"};
     for (const auto& p : evolved_.scalars) rates.push_back(p.rate);
     for (const auto& p : evolved_.vectors) rates.push_back(p.rate);
-    readParticleFields(startDir, store_, rates);
-    ratesCurrent_ = true;
+    ratesCurrent_ = !store_.sets().empty();
     for (const auto& r : rates)
-        if (!fs::exists(startDir / "particles" / (store_.sets().empty() ? std::string() : store_.sets()[0].name) / r))
-            ratesCurrent_ = false;
+        if (!fs::exists(startDir / "particles" / store_.sets().front().name / r)) ratesCurrent_ = false;
 
     for (auto& p : packages_) p->initialise(store_);
 
@@ -135,6 +143,7 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     case_.controlDict.reportUnused();
     case_.sphProperties.reportUnused();
     case_.sphSchemes.reportUnused();
+    case_.materialProperties.reportUnused();
 
     log_ << "Case dimension " << D << (context.geometry.empty() ? "" : " (" + context.geometry + ")") << ", "
          << store_.size() << " particles in " << store_.sets().size() << " sets, starting from time "
@@ -246,6 +255,12 @@ void Solver<D>::report() {
 template <int D>
 int Solver<D>::run() {
     installStopHandlers();
+    // The state at the start must be complete (pressure, sound speed, rates) before the first
+    // time-step vote and the first function-object sample.
+    if (!ratesCurrent_) {
+        evaluate(time_.value());
+        ratesCurrent_ = true;
+    }
     functions_.step(store_, SampleTime{time_.value(), time_.index(), true});
 
     log_ << "Starting time loop\n\n";
@@ -261,6 +276,7 @@ int Solver<D>::run() {
         const bool printing = time_.index() % logInterval_ == 0 || time_.writeTime() || !time_.running();
         if (printing) log_ << "Time = " << time_.name() << "\n\n";
 
+        for (auto& p : packages_) p->beginStep(store_);
         const auto start = std::chrono::steady_clock::now();
         integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);
         stageSeconds_["integrate"] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@
 ///
 ///   Dictionaries:
 ///     constant/sphProperties (optional): `packages { name { type ...; ... } }`
+///     constant/materialProperties (optional): one dictionary per material named by the sets
 ///     system/sphSchemes      (optional): `integrator leapfrog;`
 ///     system/controlDict: the OpenFOAM keywords (see time/Time.hpp) plus
 ///         `logInterval N;`  print the step report every N steps (default 1)
@@ -51,6 +52,7 @@ struct SolverCase {
     Dictionary controlDict;
     Dictionary sphProperties;
     Dictionary sphSchemes;
+    Dictionary materialProperties;
     SolverOptions options;
     DictionaryReadOptions readOptions;
     std::unique_ptr<Time> time;  ///< run time, positioned at the start time

@@ -1,0 +1,1 @@
+era_add_library(materials DEPS era::core)

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   Verlet neighbour lists with a skin, built on a cell-linked grid (CellGrid), stored as one
+///   CSR array. Pair (i, j), i != j, is listed when
+///       |x_i - x_j| < support * max(h_i, h_j) + skin,   skin = skinFraction * support * max h,
+///   for every owned particle i < nOwned among all particles (ghosts follow the owned ones: they
+///   get no list of their own but appear as neighbours). Each list is in increasing j order, so
+///   the result does not depend on the thread count. The grid cell is the largest cut-off,
+///   support * max h + skin: with h varying by a factor F the small-h particles test ~F^D more
+///   candidates than they need (a multi-level grid would fix that; not needed so far).
+///
+///   Build: O(N) binning (CellGrid), then in parallel over blocks of owned particles a
+///   branch-free distance test over the 3^(D-1) contiguous rows of adjacent cells, sort of each
+///   list, and an ordered append of the blocks (no second pass, no per-particle allocation).
+///
+///   Reuse (Verlet 1967): between builds each particle moves by at most dmax and h grows by at
+///   most dh; every pair with |x_i - x_j| < support * max(h_i, h_j) now was listed at the build
+///   if 2 dmax + support * dh <= skin. needsRebuild() tests exactly that; with fixed h it is
+///   "some particle moved more than skin/2".
+///
+///   spatialOrder() sorts particles along a Hilbert curve of cells (Skilling 2004) so that
+///   particles close in space are close in memory (ParticleStore::permute applies it).
+///
+/// Usage
+///   NeighbourList<2> list({.skinFraction = 0.1});
+///   if (list.needsRebuild(x, h)) list.build(x, h, kernel.support(), nOwned);
+///   forEachNeighbour(list, [&](Index i, Index j) { rho[i] += m[j] * W(x[i] - x[j], h[i]); });
+///
+/// References
+///   L. Verlet, Phys. Rev. 159 (1967) 98 (neighbour lists with a skin);
+///   Hockney & Eastwood, Computer Simulation Using Particles (1988) (linked cells);
+///   J. Skilling, AIP Conf. Proc. 707 (2004) 381 (Hilbert curve).
+
+#include "core/Types.hpp"
+#include "neighbours/CellGrid.hpp"
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace era {
+
+template <int D>
+class NeighbourList {
+public:
+    using Vector = typename Dim<D>::Vector;
+    struct Settings {
+        Real skinFraction = 0.1;        ///< skin = skinFraction * support * max h at build (>= 0)
+        Real maxCellsPerParticle = 8;   ///< dense grid up to this many cells per particle, else hashed
+    };
+
+    NeighbourList() = default;
+    explicit NeighbourList(Settings s);
+
+    /// Full neighbour lists (both directions; i itself excluded) of every particle i < nOwned among
+    /// all particles [0, x.size()) (ghost particles, if any, follow the owned ones). Pair (i, j)
+    /// is listed when |x_i - x_j| < support * max(h_i, h_j) + skin. Built with a cell-linked grid
+    /// (cell size = support * max h + skin), in parallel with OpenMP, neighbours of each i in
+    /// increasing j order (deterministic, thread-count independent).
+    void build(const std::vector<Vector>& x, const std::vector<Real>& h, Real support, Index nOwned);
+    /// True when some particle moved more than skin/2 since the last build, or some h grew so that
+    /// support*h exceeds the cut-off margin, or the particle count changed; true before any build.
+    /// Precisely: true unless 2 max|x - x_build| + support * max(h - h_build, 0) <= skin.
+    bool needsRebuild(const std::vector<Vector>& x, const std::vector<Real>& h) const;
+
+    /// CSR: neighbours of i are neighbours()[offsets()[i] .. offsets()[i+1]).
+    const std::vector<Index>& offsets() const { return offsets_; }
+    const std::vector<Index>& neighbours() const { return neighbours_; }
+    Index nOwned() const { return nOwned_; }
+    Index nParticles() const { return static_cast<Index>(h0_.size()); }  ///< owned + ghosts at build
+    double meanNeighbours() const;
+    std::size_t builds() const { return builds_; }  ///< number of builds so far
+    std::size_t bytes() const;                      ///< memory held (lists, grid, saved state)
+
+    const Settings& settings() const { return settings_; }
+    Real skin() const { return skin_; }             ///< of the last build
+    Real support() const { return support_; }       ///< of the last build
+    Real cellSize() const { return grid_.cellSize(); }  ///< of the last build (for spatialOrder)
+    bool hashedGrid() const { return grid_.hashed(); }  ///< the last build used the hashed grid
+
+    /// Permutation (new[k] = old[perm[k]]) that orders the particles of each range [begin, end)
+    /// by grid cell along a Hilbert curve of cells of size cellSize (increasing old index within
+    /// a cell); ranges must not overlap, particles outside all ranges keep their place. For
+    /// ParticleStore::permute (which requires each particle set to map onto itself).
+    static std::vector<Index> spatialOrder(const std::vector<Vector>& x,
+                                           const std::vector<std::pair<Index, Index>>& ranges, Real cellSize);
+
+private:
+    Settings settings_;
+    Index nOwned_ = 0;
+    Real support_ = 0;
+    Real skin_ = 0;
+    bool built_ = false;
+    std::size_t builds_ = 0;
+    std::vector<Index> offsets_ = std::vector<Index>(1, 0);
+    std::vector<Index> neighbours_;
+    std::vector<Vector> x0_;   ///< positions at the last build
+    std::vector<Real> h0_;     ///< smoothing lengths at the last build
+    std::vector<Real> shSorted_;  ///< support * h in grid order (scratch)
+    CellGrid<D> grid_;
+};
+
+extern template class NeighbourList<1>;
+extern template class NeighbourList<2>;
+extern template class NeighbourList<3>;
+
+/// O(N^2) reference for the tests: the same criterion, sorted neighbour lists.
+template <int D>
+std::vector<std::vector<Index>> bruteForceNeighbours(const std::vector<typename Dim<D>::Vector>& x,
+                                                     const std::vector<Real>& h, Real support, Real skin,
+                                                     Index nOwned);
+
+/// The pair loop: calls body(i, j) for every listed pair with i < nOwned, parallel over i
+/// (gather form: body may write only to particle i's accumulators).
+template <int D, class Body>
+inline void forEachNeighbour(const NeighbourList<D>& list, Body&& body) {
+    const Index n = list.nOwned();
+    const Index* offsets = list.offsets().data();
+    const Index* neighbours = list.neighbours().data();
+#pragma omp parallel for schedule(dynamic, 128)
+    for (Index i = 0; i < n; ++i)
+        for (Index k = offsets[i]; k < offsets[i + 1]; ++k) body(i, neighbours[k]);
+}
+
+}  // namespace era

@@ -1,0 +1,377 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// Description
+///   Compressible SPH hydrodynamics (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30:543;
+///   Monaghan 2005, Rep. Prog. Phys. 68:1703), the package every material model builds on.
+///
+///   Density, chosen by `density`:
+///     summation         rho_i = sum_j m_j W_ij(h_i)                               (self included)
+///     continuity        drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+///     generalised       the paper's equation 2 read per pair (see below), xi = 0.2 by default
+///     ownMassSummation  rho_i = sum_j m*_j W_ij(h_i), m*_j = m_j for pairs of the same set,
+///                       m_i across sets (Spheral's computeSPHSumMassDensity)
+///   Equation 2 of the ERA paper switches per pair: continuity where |rho_i/rho_j - 1| > xi,
+///   summation otherwise. Read per pair, the continuity term of a dissimilar neighbour j is the
+///   rate of rho_i V_j W_ij (V_j = m_j/rho_j): the neighbour counts as volume filled with i's own
+///   density. The summation then reads
+///       rho_i = sum_{similar j} m_j W_ij + rho_i sum_{dissimilar j} V_j W_ij
+///   and is solved for rho_i:
+///       rho_i = sum_{similar j} m_j W_ij / (1 - sum_{dissimilar j} V_j W_ij),
+///   with V_j from the previous step. Away from interfaces every pair is similar and this is the
+///   summation density; at a copper/gas interface the gas sees the copper as gas-filled volume, so
+///   neither side's density is smeared by the other's mass (the "compositing density" of the
+///   paper's reference [10]). Particle masses never change: mass is conserved exactly by every
+///   policy.
+///
+///   Momentum and energy, symmetric form with W_ij = (W(h_i) + W(h_j))/2:
+///     dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+///     de_i/dt =   sum_j m_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij          (`energy compatible`)
+///     de_i/dt =   1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij  (`energy symmetric`)
+///   Both conserve total energy in the semi-discrete equations with this momentum equation; the
+///   first (the default) keeps each particle's pdV work its own and cannot heat a cold particle
+///   through its neighbour's pressure.
+///   Artificial viscosity (Monaghan & Gingold 1983): for v_ij . x_ij < 0,
+///     mu_ij = h_ij v_ij . x_ij / (r^2 + 0.01 h_ij^2),
+///     Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij       (pair means of h, c, rho),
+///   alpha, beta per material (pair mean across materials), optionally with the Balsara (1995)
+///   switch f_i = |div v| / (|div v| + |curl v| + 1e-4 c/h), Pi_ij *= (f_i + f_j)/2.
+///
+///   Time step (Monaghan 1992): dt = maxCo min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)),
+///   and the force condition dt <= 0.25 min_i sqrt(h_i / |a_i|).
+///   Smoothing length: `smoothingLength constant` keeps the h of the initial fields;
+///   `smoothingLength variable; eta 1.3;` sets h_i = eta (m_i/rho_i)^(1/D) after each density.
+///
+/// Usage (constant/sphProperties; materials in constant/materialProperties)
+///   packages
+///   {
+///       hydrodynamics
+///       {
+///           kernel           cubicSpline;  // cubicSpline | quinticSpline | wendlandC2 | wendlandC4
+///           density          summation;    // summation | continuity | generalised | ownMassSummation
+///           xi               0.2;          // generalised only
+///           smoothingLength  constant;     // constant | variable (then eta)
+///           energy           compatible;   // compatible | symmetric
+///           balsara          off;
+///       }
+///   }
+///   // constant/materialProperties
+///   gas { equationOfState idealGas; gamma 1.4; viscosity { alpha 1; beta 2; } }
+
+#include "kernels/Kernel.hpp"
+#include "materials/EquationOfState.hpp"
+#include "neighbours/NeighbourList.hpp"
+#include "physics/Package.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace era {
+
+template <int D>
+class Hydrodynamics final : public Package<D> {
+public:
+    using Vector = typename Dim<D>::Vector;
+    enum class DensityPolicy { summation, continuity, generalised, ownMassSummation };
+
+    Hydrodynamics(const std::string& name, const Dictionary& dict, const PackageContext& context)
+        : Package<D>(name),
+          kernelFunction_(KernelFunction::New(dict.getOrDefault<std::string>("kernel", "cubicSpline"),
+                                              dict.where("kernel"))),
+          kernel_(*kernelFunction_),
+          maxCo_(context.maxCo) {
+        if (context.geometry == "axisymmetric")
+            throw Error("hydrodynamics: 2D axisymmetric geometry is not implemented yet", dict.where());
+        const std::string density = dict.getWordOrDefault(
+            "density", {"summation", "continuity", "generalised", "ownMassSummation"}, "summation");
+        density_ = density == "summation"    ? DensityPolicy::summation
+                   : density == "continuity" ? DensityPolicy::continuity
+                   : density == "generalised" ? DensityPolicy::generalised
+                                              : DensityPolicy::ownMassSummation;
+        xi_ = dict.getScalarOrDefault("xi", Dimensions::none(), 0.2);
+        if (!(xi_ > 0)) throw Error("xi must be positive", dict.where("xi"));
+        variableH_ = dict.getWordOrDefault("smoothingLength", {"constant", "variable"}, "constant") == "variable";
+        eta_ = dict.getScalarOrDefault("eta", Dimensions::none(), 1.3);
+        if (!(eta_ > 0)) throw Error("eta must be positive", dict.where("eta"));
+        compatibleEnergy_ = dict.getWordOrDefault("energy", {"compatible", "symmetric"}, "compatible") == "compatible";
+        balsara_ = dict.getSwitchOrDefault("balsara", false);
+        typename NeighbourList<D>::Settings settings;
+        settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
+        list_ = NeighbourList<D>(settings);
+        resortInterval_ = dict.getOrDefault<long long>("resortInterval", 10);
+
+        if (!context.materials)
+            throw Error("hydrodynamics needs constant/materialProperties with the equation of state of each material",
+                        dict.where());
+        materials_ = context.materials;
+    }
+
+    void registerFields(ParticleStore<D>& store, EvolvedFields& evolved) override {
+        store.addScalarField("m", Dimensions::mass(), true, "mass");
+        store.addScalarField("rho", Dimensions::density(), true, "density");
+        store.addScalarField("e", Dimensions::specificEnergy(), true, "specific internal energy");
+        store.addScalarField("h", Dimensions::length(), true, "smoothing length");
+        store.addScalarField("p", Dimensions::pressure(), true, "pressure");
+        store.addScalarField("cs", Dimensions::velocity(), true, "sound speed");
+        store.addScalarField("vsig", Dimensions::velocity(), true, "signal speed of the time-step limit");
+        store.addScalarField("dedt", Dimensions::make(0, 2, -3), true, "rate of specific internal energy");
+        evolved.addScalar("e", "dedt");
+        if (density_ == DensityPolicy::continuity) {
+            store.addScalarField("drhodt", Dimensions::make(1, -3, -1), true, "rate of density");
+            evolved.addScalar("rho", "drhodt");
+        }
+        if (balsara_) store.addScalarField("balsara", Dimensions::none(), false, "Balsara switch");
+    }
+
+    void initialise(ParticleStore<D>& store) override {
+        // One equation of state and one pair of viscosity coefficients per set.
+        for (const auto& set : store.sets()) {
+            const Dictionary* material = materials_->findDict(set.material);
+            if (!material) {
+                throw Error(str() << "material '" << set.material << "' of particle set '" << set.name
+                                  << "' is not in constant/materialProperties; its materials are "
+                                  << joinChoices(materials_->dictKeys()),
+                            materials_->where());
+            }
+            eos_.push_back(EquationOfState::New(*material));
+            Real alpha = 1, beta = 2;
+            if (const Dictionary* viscosity = material->findDict("viscosity")) {
+                alpha = viscosity->getScalarOrDefault("alpha", Dimensions::none(), alpha);
+                beta = viscosity->getScalarOrDefault("beta", Dimensions::none(), beta);
+            }
+            alpha_.push_back(alpha);
+            beta_.push_back(beta);
+        }
+    }
+
+    std::vector<Stage> stages() const override {
+        return {Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces};
+    }
+
+    void beginStep(ParticleStore<D>& store) override {
+        const auto& x = store.vector("x");
+        const auto& h = store.scalar("h");
+        if (!list_.needsRebuild(x, h)) return;
+        if (resortInterval_ > 0 && static_cast<long long>(list_.builds()) % resortInterval_ == 0) {
+            std::vector<std::pair<Index, Index>> ranges;
+            for (const auto& s : store.sets()) ranges.emplace_back(s.begin, s.end);
+            const Real hMax = h.empty() ? 1 : *std::max_element(h.begin(), h.end());
+            store.permute(NeighbourList<D>::spatialOrder(x, ranges, kernel_.support() * hMax));
+        }
+        list_.build(store.vector("x"), store.scalar("h"), kernel_.support(), store.size());
+    }
+
+    void run(Stage stage, ParticleStore<D>& store, double) override {
+        switch (stage) {
+            case Stage::neighbours:
+                if (list_.needsRebuild(store.vector("x"), store.scalar("h")))
+                    list_.build(store.vector("x"), store.scalar("h"), kernel_.support(), store.size());
+                break;
+            case Stage::density: density(store); break;
+            case Stage::equationOfState:
+                for (std::size_t k = 0; k < store.sets().size(); ++k) {
+                    const auto& s = store.sets()[k];
+                    eos_[k]->compute(s.begin, s.end, store.scalar("rho").data(), store.scalar("e").data(),
+                                     store.scalar("p").data(), store.scalar("cs").data());
+                }
+                break;
+            case Stage::forces: forces(store); break;
+            case Stage::boundaries: break;
+        }
+    }
+
+    double maxDeltaT(const ParticleStore<D>& store) const override {
+        const auto& h = store.scalar("h");
+        const auto& accel = store.vector("dvdt");
+        const auto& signal = store.scalar("vsig");
+        const Index n = store.size();
+        double dt = great;
+#pragma omp parallel for reduction(min : dt) schedule(static)
+        for (Index i = 0; i < n; ++i) {
+            if (signal[i] > 0) dt = std::min(dt, maxCo_ * h[i] / signal[i]);
+            const Real a = accel[i].norm();
+            if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h[i] / a));
+        }
+        return dt;
+    }
+
+private:
+    /// Material (set) index of every particle, refreshed when the store changes size.
+    const std::vector<int>& setIndex(const ParticleStore<D>& store) {
+        if (static_cast<Index>(setIndex_.size()) != store.size()) {
+            setIndex_.assign(store.size(), 0);
+            for (std::size_t k = 0; k < store.sets().size(); ++k)
+                for (Index i = store.sets()[k].begin; i < store.sets()[k].end; ++i) setIndex_[i] = static_cast<int>(k);
+        }
+        return setIndex_;
+    }
+
+    void density(ParticleStore<D>& store) {
+        if (density_ == DensityPolicy::continuity) {
+            updateSmoothingLength(store);
+            return;  // the rate is computed with the forces
+        }
+        const auto& x = store.vector("x");
+        const auto& m = store.scalar("m");
+        const auto& h = store.scalar("h");
+        auto& rho = store.scalar("rho");
+        const auto& set = setIndex(store);
+        const Index n = store.size();
+        rhoNew_.resize(n);
+        const auto& offsets = list_.offsets();
+        const auto& neighbours = list_.neighbours();
+        const Real support = kernel_.support();
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) {
+            const Real hi = h[i];
+            Real similar = m[i] * kernel_.W0(hi);
+            Real dissimilarVolume = 0;
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbours[k];
+                const Real r = (x[i] - x[j]).norm();
+                if (r >= support * hi) continue;
+                const Real w = kernel_.W(r, hi);
+                switch (density_) {
+                    case DensityPolicy::summation: similar += m[j] * w; break;
+                    case DensityPolicy::ownMassSummation: similar += (set[j] == set[i] ? m[j] : m[i]) * w; break;
+                    case DensityPolicy::generalised:
+                        if (std::abs(rho[i] / rho[j] - 1) > xi_)
+                            dissimilarVolume += m[j] / rho[j] * w;
+                        else
+                            similar += m[j] * w;
+                        break;
+                    case DensityPolicy::continuity: break;
+                }
+            }
+            // A particle whose neighbourhood is nearly all dissimilar keeps at least its similar
+            // part doubled (the denominator is bounded below by 1/2).
+            rhoNew_[i] = similar / std::max<Real>(0.5, 1 - dissimilarVolume);
+        }
+        rho.swap(rhoNew_);
+        updateSmoothingLength(store);
+    }
+
+    void updateSmoothingLength(ParticleStore<D>& store) {
+        if (!variableH_) return;
+        const auto& m = store.scalar("m");
+        const auto& rho = store.scalar("rho");
+        auto& h = store.scalar("h");
+        const Index n = store.size();
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) h[i] = eta_ * std::pow(m[i] / rho[i], 1.0 / D);
+    }
+
+    void forces(ParticleStore<D>& store) {
+        const auto& x = store.vector("x");
+        const auto& v = store.vector("v");
+        const auto& m = store.scalar("m");
+        const auto& rho = store.scalar("rho");
+        const auto& p = store.scalar("p");
+        const auto& c = store.scalar("cs");
+        const auto& h = store.scalar("h");
+        auto& a = store.vector("dvdt");
+        auto& dedt = store.scalar("dedt");
+        auto& vsig = store.scalar("vsig");
+        Real* drhodt = density_ == DensityPolicy::continuity ? store.scalar("drhodt").data() : nullptr;
+        const auto& set = setIndex(store);
+        const Index n = store.size();
+        const auto& offsets = list_.offsets();
+        const auto& neighbours = list_.neighbours();
+        const Real support = kernel_.support();
+
+        const Real* balsara = nullptr;
+        if (balsara_) {
+            balsaraSwitch(store);
+            balsara = store.scalar("balsara").data();
+        }
+
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) {
+            const Real pi = p[i] / (rho[i] * rho[i]);
+            const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
+            Vector ai = Vector::Zero();
+            Real dei = 0, drhoi = 0, muMax = 0;
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbours[k];
+                const Vector xij = x[i] - x[j];
+                const Real r = xij.norm();
+                const Real hij = 0.5 * (h[i] + h[j]);
+                if (r >= support * std::max(h[i], h[j]) || r == 0) continue;
+                const Real dWdr = 0.5 * (kernel_.dWdr(r, h[i]) + kernel_.dWdr(r, h[j]));
+                const Vector gradW = (dWdr / r) * xij;
+                const Vector vij = v[i] - v[j];
+                const Real vdotx = vij.dot(xij);
+                Real Pi = 0;
+                if (vdotx < 0) {
+                    const Real mu = hij * vdotx / (r * r + 0.01 * hij * hij);
+                    const Real alpha = 0.5 * (alphaI + alpha_[set[j]]);
+                    const Real beta = 0.5 * (betaI + beta_[set[j]]);
+                    Pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho[i] + rho[j]));
+                    if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
+                    muMax = std::max(muMax, -mu);
+                }
+                const Real pj = p[j] / (rho[j] * rho[j]);
+                ai -= m[j] * (pi + pj + Pi) * gradW;
+                const Real work = vij.dot(gradW);
+                dei += m[j] * (compatibleEnergy_ ? (pi + 0.5 * Pi) : 0.5 * (pi + pj + Pi)) * work;
+                drhoi += m[j] * work;
+            }
+            a[i] += ai;
+            dedt[i] += dei;
+            if (drhodt) drhodt[i] += drhoi;
+            vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMax);
+        }
+    }
+
+    void balsaraSwitch(ParticleStore<D>& store) {
+        const auto& x = store.vector("x");
+        const auto& v = store.vector("v");
+        const auto& m = store.scalar("m");
+        const auto& rho = store.scalar("rho");
+        const auto& h = store.scalar("h");
+        const auto& c = store.scalar("cs");
+        auto& f = store.scalar("balsara");
+        const Index n = store.size();
+        const auto& offsets = list_.offsets();
+        const auto& neighbours = list_.neighbours();
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i) {
+            Real div = 0;
+            Eigen::Matrix<Real, 3, 1> curl = Eigen::Matrix<Real, 3, 1>::Zero();
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbours[k];
+                const Vector xij = x[i] - x[j];
+                const Real r = xij.norm();
+                if (r == 0 || r >= kernel_.support() * h[i]) continue;
+                const Vector gradW = (kernel_.dWdr(r, h[i]) / r) * xij;
+                const Vector vji = v[j] - v[i];
+                div += m[j] * vji.dot(gradW);
+                curl += m[j] * toVector3<D>(vji).cross(toVector3<D>(gradW));
+            }
+            div = std::abs(div / rho[i]);
+            const Real curlNorm = curl.norm() / rho[i];
+            f[i] = div / (div + curlNorm + 1e-4 * c[i] / h[i] + small);
+        }
+    }
+
+    std::unique_ptr<KernelFunction> kernelFunction_;
+    Kernel<D> kernel_;
+    NeighbourList<D> list_;
+    DensityPolicy density_ = DensityPolicy::summation;
+    Real xi_ = 0.2;
+    bool variableH_ = false;
+    Real eta_ = 1.3;
+    bool compatibleEnergy_ = true;
+    bool balsara_ = false;
+    long long resortInterval_ = 10;
+    double maxCo_ = 0.3;
+    const Dictionary* materials_ = nullptr;
+    std::vector<std::unique_ptr<EquationOfState>> eos_;
+    std::vector<Real> alpha_, beta_;
+    std::vector<int> setIndex_;
+    std::vector<Real> rhoNew_;
+};
+
+ERA_REGISTER_DIMS(Package, Hydrodynamics, "hydrodynamics")
+
+}  // namespace era

@@ -1,0 +1,398 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// NeighbourList against the O(N^2) reference, for D = 1, 2, 3.
+#include "NeighbourTestPoints.hpp"
+#include "core/Error.hpp"
+#include "neighbours/NeighbourList.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <string>
+
+using namespace era;
+using namespace eraTest;
+
+namespace {
+
+template <class T>
+class NeighbourListTest : public ::testing::Test {
+public:
+    static constexpr int D = DimOf<T>::value;
+    using Vector = typename Dim<D>::Vector;
+    static constexpr Real support = 2;  // e.g. the cubic spline
+
+    /// Every owned list equals the brute force (same criterion, same skin), strictly increasing.
+    /// Returns the mean list length so that callers can check the test was not trivial.
+    static double expectMatchesBruteForce(const NeighbourList<D>& list, const Points<D>& x,
+                                          const std::vector<Real>& h, Index nOwned) {
+        EXPECT_EQ(list.nOwned(), nOwned);
+        EXPECT_EQ(list.offsets().size(), static_cast<std::size_t>(nOwned) + 1);
+        EXPECT_EQ(list.offsets().front(), 0);
+        EXPECT_EQ(static_cast<std::size_t>(list.offsets().back()), list.neighbours().size());
+        const auto reference = bruteForceNeighbours<D>(x, h, support, list.skin(), nOwned);
+        int failures = 0;
+        std::size_t total = 0;
+        for (Index i = 0; i < nOwned && failures < 5; ++i) {
+            const auto got = listOf(list, i);
+            total += reference[i].size();
+            EXPECT_TRUE(std::adjacent_find(got.begin(), got.end(), std::greater_equal<Index>()) == got.end())
+                << "list of particle " << i << " is not strictly increasing";
+            if (got != reference[i]) {
+                ++failures;
+                ADD_FAILURE() << "particle " << i << ": " << got.size() << " neighbours listed, " << reference[i].size()
+                              << " by brute force";
+            }
+        }
+        if (failures == 0) {
+            EXPECT_NEAR(list.meanNeighbours(), static_cast<double>(total) / nOwned, 1e-12);
+        }
+        return nOwned > 0 ? static_cast<double>(total) / nOwned : 0.0;
+    }
+
+    /// Constant h giving ~`neighbours` neighbours (cut-off including the skin) at density n/volume.
+    static Real hFor(Real neighbours, Real density, Real skinFraction = 0.1) {
+        return cutoffFor<D>(neighbours, density) / (support * (1 + skinFraction));
+    }
+};
+
+using Dims = ::testing::Types<std::integral_constant<int, 1>, std::integral_constant<int, 2>,
+                              std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(NeighbourListTest, Dims);
+
+TYPED_TEST(NeighbourListTest, randomParticlesMatchBruteForceOnDenseAndHashedGrids) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(11 + D);
+    const Index n = 1500;
+    const auto x = uniformPoints<D>(n, rng);
+    const std::vector<Real> h(n, TestFixture::hFor(20, n));
+
+    NeighbourList<D> dense;
+    dense.build(x, h, TestFixture::support, n);
+    EXPECT_FALSE(dense.hashedGrid());
+    EXPECT_DOUBLE_EQ(dense.skin(), 0.1 * TestFixture::support * h[0]);
+    EXPECT_GE(dense.cellSize(), TestFixture::support * h[0] + dense.skin());
+    EXPECT_LT(dense.cellSize(), (TestFixture::support * h[0] + dense.skin()) * (1 + 1e-9));
+    const double mean = TestFixture::expectMatchesBruteForce(dense, x, h, n);
+    EXPECT_GT(mean, 14);  // ~20 away from the walls
+    EXPECT_LT(mean, 21);
+    EXPECT_EQ(dense.builds(), 1u);
+    EXPECT_GE(dense.bytes(), dense.neighbours().size() * sizeof(Index) + n * (sizeof(typename TestFixture::Vector)));
+
+    NeighbourList<D> hashed({.skinFraction = 0.1, .maxCellsPerParticle = 0});  // force the hash table
+    hashed.build(x, h, TestFixture::support, n);
+    EXPECT_TRUE(hashed.hashedGrid());
+    EXPECT_EQ(hashed.offsets(), dense.offsets());
+    EXPECT_EQ(hashed.neighbours(), dense.neighbours());
+}
+
+TYPED_TEST(NeighbourListTest, stronglyClusteredParticlesWithFarOutliersMatchBruteForce) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(21 + D);
+    const Index n = 2000, nCluster = 1800, nOutliers = 4;
+    // 90% of the particles in 1% of the unit box, the rest spread over it, a few very far away.
+    const Real side = std::pow(0.01, 1.0 / D);
+    auto x = uniformPoints<D>(n, rng);
+    const auto cluster = uniformPoints<D>(nCluster, rng, side, 0.3);
+    std::copy(cluster.begin(), cluster.end(), x.begin() + 100);
+    for (Index k = 0; k < nOutliers; ++k) x[n - 1 - 37 * k] = TestFixture::Vector::Constant(1e4 * (k % 2 ? -1 : 1) + k);
+    x[n - 1].setConstant(1e4);  // two outliers close together: they must find each other
+    x[n - 38].setConstant(1e4 + 1e-6);
+    const std::vector<Real> h(n, TestFixture::hFor(20, nCluster / 0.01));
+
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, n);
+    EXPECT_TRUE(list.hashedGrid()) << "the far outliers should make the dense grid too large";
+    const double mean = TestFixture::expectMatchesBruteForce(list, x, h, n);
+    EXPECT_GT(mean, 10);
+    EXPECT_EQ(listOf(list, n - 1), std::vector<Index>{n - 38});
+
+    // Without the outliers, on a dense grid (limit lifted) and on the hashed one.
+    auto inside = x;
+    for (auto& p : inside)
+        if (p.norm() > 10) p.setConstant(0.5);
+    NeighbourList<D> dense({.skinFraction = 0.1, .maxCellsPerParticle = 1e9});
+    dense.build(inside, h, TestFixture::support, n);
+    EXPECT_FALSE(dense.hashedGrid());
+    TestFixture::expectMatchesBruteForce(dense, inside, h, n);
+}
+
+TYPED_TEST(NeighbourListTest, variableSmoothingLengthOverAFactorOfTenMatchesBruteForce) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(31 + D);
+    const Index n = 2000;
+    const auto x = uniformPoints<D>(n, rng);
+    // Log-uniform h in [hMax/10, hMax], the largest cut-off an eighth of the box.
+    const Real hMax = 0.125 / (TestFixture::support * 1.1);
+    std::uniform_real_distribution<Real> u(0, 1);
+    std::vector<Real> h(n);
+    for (auto& hi : h) hi = hMax * std::pow(10.0, -u(rng));
+    h[5] = hMax;
+
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, n);
+    EXPECT_DOUBLE_EQ(list.skin(), 0.1 * TestFixture::support * hMax);
+    const double mean = TestFixture::expectMatchesBruteForce(list, x, h, n);
+    EXPECT_GT(mean, 3);
+    // The pair criterion uses max(h_i, h_j): a small-h particle lists a large-h one that reaches it.
+    const auto& l5 = listOf(list, 5);
+    for (Index j : l5) {
+        const auto lj = listOf(list, j);
+        EXPECT_TRUE(std::binary_search(lj.begin(), lj.end(), Index(5))) << "pair (5, " << j << ") not symmetric";
+    }
+}
+
+TYPED_TEST(NeighbourListTest, particlesExactlyOnCellFacesAndAtTheCutOff) {
+    constexpr int D = TestFixture::D;
+    using Vector = typename TestFixture::Vector;
+    // (a) Lattice of spacing 0.5 with cut-off exactly 1 (support 2, h 0.5, no skin): the second
+    // lattice neighbour at exactly the cut-off is excluded (strict <), all closer ones listed.
+    {
+        const int side = D == 1 ? 200 : (D == 2 ? 40 : 12);
+        Points<D> x;
+        std::array<int, 3> k{0, 0, 0};
+        const Index n = static_cast<Index>(std::pow(side, D));
+        for (Index c = 0; c < n; ++c) {
+            Index code = c;
+            Vector p;
+            for (int d = 0; d < D; ++d) {
+                k[d] = static_cast<int>(code % side);
+                code /= side;
+                p[d] = 0.5 * k[d];
+            }
+            x.push_back(p);
+        }
+        const std::vector<Real> h(n, 0.5);
+        NeighbourList<D> list({.skinFraction = 0});
+        list.build(x, h, TestFixture::support, n);
+        TestFixture::expectMatchesBruteForce(list, x, h, n);
+        // An interior particle: 3^D - 1 neighbours (the ones at distance 1 = 2 spacings are out).
+        Index interior = 0, stride = 1;
+        for (int d = 0; d < D; ++d, stride *= side) interior += (side / 2) * stride;
+        EXPECT_EQ(listOf(list, interior).size(), static_cast<std::size_t>(std::pow(3, D) - 1));
+    }
+    // (b) Random particles, half of them moved exactly onto cell faces (lo + k * cellSize) with a
+    // partner just inside the cut-off across the face: binning round-off must not lose a pair.
+    {
+        std::mt19937_64 rng(41 + D);
+        const Index n = 1200;
+        auto x = uniformPoints<D>(n, rng);
+        x[0].setZero();  // keep the bounding box, hence the grid, fixed
+        x[1].setOnes();
+        const std::vector<Real> h(n, TestFixture::hFor(15, n));
+        NeighbourList<D> list;
+        list.build(x, h, TestFixture::support, n);
+        const Real cs = list.cellSize();
+        const Real rc = TestFixture::support * h[0] + list.skin();
+        const auto nCells = static_cast<int>(std::floor(1 / cs));
+        std::uniform_int_distribution<int> cell(1, nCells - 1);
+        std::vector<std::pair<Index, Index>> faceCrossing;
+        for (Index i = 2; i + 1 < n / 2; i += 2) {
+            for (int d = 0; d < D; ++d) x[i][d] = cell(rng) * cs;
+            // Partner across the face, the closest representable position inside the cut-off.
+            const int d = static_cast<int>((i / 2) % D);
+            const Real xi = x[i][d];
+            Real p = xi - rc;
+            while (!((xi - p) * (xi - p) < rc * rc)) p = std::nextafter(p, xi);
+            x[i + 1] = x[i];
+            x[i + 1][d] = p;
+            faceCrossing.emplace_back(i, i + 1);
+        }
+        list.build(x, h, TestFixture::support, n);
+        EXPECT_EQ(list.cellSize(), cs);
+        TestFixture::expectMatchesBruteForce(list, x, h, n);
+        for (auto [i, j] : faceCrossing) {
+            const auto li = listOf(list, i);
+            EXPECT_TRUE(std::binary_search(li.begin(), li.end(), j)) << "pair across a cell face lost: " << i << " " << j;
+        }
+    }
+}
+
+TYPED_TEST(NeighbourListTest, singleParticleCoincidentParticlesAndEmptyInput) {
+    constexpr int D = TestFixture::D;
+    using Vector = typename TestFixture::Vector;
+    NeighbourList<D> list;
+    list.build({Vector::Constant(0.3)}, {0.1}, TestFixture::support, 1);
+    EXPECT_EQ(list.offsets(), (std::vector<Index>{0, 0}));
+    EXPECT_TRUE(list.neighbours().empty());
+    EXPECT_EQ(list.meanNeighbours(), 0.0);
+
+    // Two particles at the same point list each other (r = 0 < cut-off); a third far away does not.
+    list.build({Vector::Constant(0.3), Vector::Constant(0.3), Vector::Constant(5)}, {0.1, 0.1, 0.1},
+               TestFixture::support, 3);
+    EXPECT_EQ(list.offsets(), (std::vector<Index>{0, 1, 2, 2}));
+    EXPECT_EQ(list.neighbours(), (std::vector<Index>{1, 0}));
+
+    list.build({}, {}, TestFixture::support, 0);
+    EXPECT_EQ(list.offsets(), std::vector<Index>{0});
+    EXPECT_EQ(list.builds(), 3u);
+    EXPECT_FALSE(list.needsRebuild({}, {}));
+}
+
+TYPED_TEST(NeighbourListTest, ghostsGetNoListButAppearAsNeighbours) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(51 + D);
+    const Index n = 1500, nOwned = 1000;
+    const auto x = uniformPoints<D>(n, rng);
+    const std::vector<Real> h(n, TestFixture::hFor(20, n));
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, nOwned);
+    EXPECT_EQ(list.nParticles(), n);
+    TestFixture::expectMatchesBruteForce(list, x, h, nOwned);
+    const auto ghostsListed = std::count_if(list.neighbours().begin(), list.neighbours().end(),
+                                            [&](Index j) { return j >= nOwned; });
+    // About a third of every list are ghosts (a third of the particles are ghosts).
+    EXPECT_GT(ghostsListed, static_cast<long>(0.25 * list.neighbours().size()));
+    EXPECT_LT(ghostsListed, static_cast<long>(0.42 * list.neighbours().size()));
+}
+
+TYPED_TEST(NeighbourListTest, needsRebuildAtHalfTheSkinAndWhenHGrows) {
+    constexpr int D = TestFixture::D;
+    using Vector = typename TestFixture::Vector;
+    std::mt19937_64 rng(61 + D);
+    const Index n = 800;
+    const auto x0 = uniformPoints<D>(n, rng);
+    const std::vector<Real> h0(n, TestFixture::hFor(20, n));
+    NeighbourList<D> list;
+    EXPECT_TRUE(list.needsRebuild(x0, h0)) << "true before any build";
+    list.build(x0, h0, TestFixture::support, n);
+    EXPECT_FALSE(list.needsRebuild(x0, h0));
+    const Real skin = list.skin();
+    ASSERT_GT(skin, 0);
+
+    Vector dir = Vector::Ones().normalized();
+    auto x = x0;
+    x[7] = x0[7] + 0.5 * skin * (1 + 1e-6) * dir;
+    EXPECT_TRUE(list.needsRebuild(x, h0));
+    x[7] = x0[7] + 0.5 * skin * (1 - 1e-6) * dir;
+    EXPECT_FALSE(list.needsRebuild(x, h0));
+
+    // Every particle moved by just under skin/2 in a random direction: the old lists still hold
+    // every pair that interacts now (brute force at the new positions, no skin).
+    std::normal_distribution<Real> g(0, 1);
+    for (Index i = 0; i < n; ++i) {
+        Vector r;
+        for (int d = 0; d < D; ++d) r[d] = g(rng);
+        x[i] = x0[i] + 0.5 * skin * (1 - 1e-9) * r.normalized();
+    }
+    EXPECT_FALSE(list.needsRebuild(x, h0));
+    const auto now = bruteForceNeighbours<D>(x, h0, TestFixture::support, 0, n);
+    std::size_t covered = 0, needed = 0;
+    for (Index i = 0; i < n; ++i) {
+        const auto old = listOf(list, i);
+        needed += now[i].size();
+        covered += static_cast<std::size_t>(std::count_if(now[i].begin(), now[i].end(), [&](Index j) {
+            return std::binary_search(old.begin(), old.end(), j);
+        }));
+    }
+    EXPECT_GT(needed, 5u * n);
+    EXPECT_EQ(covered, needed);
+
+    // h growth: support * dh against the skin.
+    auto h = h0;
+    h[3] = h0[3] + skin * (1 + 1e-6) / TestFixture::support;
+    EXPECT_TRUE(list.needsRebuild(x0, h));
+    h[3] = h0[3] + skin * (1 - 1e-6) / TestFixture::support;
+    EXPECT_FALSE(list.needsRebuild(x0, h));
+    h[3] = 0.5 * h0[3];  // shrinking never invalidates the list
+    EXPECT_FALSE(list.needsRebuild(x0, h));
+    // Displacement and growth add up: each half of the margin alone is fine, together not.
+    h[3] = h0[3] + 0.6 * skin / TestFixture::support;
+    x = x0;
+    x[9] = x0[9] + 0.25 * skin * dir;
+    EXPECT_FALSE(list.needsRebuild(x0, h));
+    EXPECT_FALSE(list.needsRebuild(x, h0));
+    EXPECT_TRUE(list.needsRebuild(x, h));
+
+    // Particle count changed; a non-finite position.
+    auto fewer = x0;
+    fewer.pop_back();
+    EXPECT_TRUE(list.needsRebuild(fewer, std::vector<Real>(n - 1, h0[0])));
+    x = x0;
+    x[2][0] = std::nan("");
+    EXPECT_TRUE(list.needsRebuild(x, h0));
+}
+
+TYPED_TEST(NeighbourListTest, resultsDoNotDependOnTheThreadCount) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(71 + D);
+    // Large enough for the parallel radix sort; clustered, variable h, with ghosts.
+    const Index n = 40000, nOwned = 36000;
+    auto x = uniformPoints<D>(n, rng);
+    const auto cluster = uniformPoints<D>(n / 2, rng, 0.1, 0.45);
+    std::copy(cluster.begin(), cluster.end(), x.begin());
+    std::uniform_real_distribution<Real> u(1, 3);
+    std::vector<Real> h(n);
+    const Real h0 = TestFixture::hFor(10, n);
+    for (auto& hi : h) hi = h0 * u(rng);
+
+    const int before = omp_get_max_threads();
+    std::vector<NeighbourList<D>> lists(3);
+    std::vector<std::vector<Index>> orders(3);
+    for (int t = 1; t <= 3; ++t) {
+        omp_set_num_threads(t);
+        lists[t - 1].build(x, h, TestFixture::support, nOwned);
+        orders[t - 1] = NeighbourList<D>::spatialOrder(x, {{0, nOwned}, {nOwned, n}}, lists[t - 1].cellSize());
+    }
+    omp_set_num_threads(before);
+    EXPECT_GT(lists[0].meanNeighbours(), 10);
+    for (int t = 2; t <= 3; ++t) {
+        EXPECT_EQ(lists[t - 1].offsets(), lists[0].offsets()) << t << " threads";
+        EXPECT_EQ(lists[t - 1].neighbours(), lists[0].neighbours()) << t << " threads";
+        EXPECT_EQ(orders[t - 1], orders[0]) << t << " threads";
+    }
+}
+
+TYPED_TEST(NeighbourListTest, forEachNeighbourVisitsExactlyTheListedPairs) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(81 + D);
+    const Index n = 3000, nOwned = 2500;
+    const auto x = uniformPoints<D>(n, rng);
+    const std::vector<Real> h(n, TestFixture::hFor(20, n));
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, nOwned);
+    std::vector<std::vector<Index>> visited(n);
+    std::vector<Real> sum(n, 0.0);  // gather form: only particle i's accumulator is written
+    forEachNeighbour(list, [&](Index i, Index j) {
+        visited[i].push_back(j);
+        sum[i] += static_cast<Real>(j);
+    });
+    for (Index i = 0; i < nOwned; ++i) {
+        const auto expected = listOf(list, i);
+        ASSERT_EQ(visited[i], expected) << "particle " << i;
+        Real s = 0;
+        for (Index j : expected) s += static_cast<Real>(j);
+        ASSERT_EQ(sum[i], s);
+    }
+    for (Index i = nOwned; i < n; ++i) EXPECT_TRUE(visited[i].empty()) << "ghost " << i << " got a body call";
+}
+
+TYPED_TEST(NeighbourListTest, badInputIsAnErrorNamingTheProblem) {
+    constexpr int D = TestFixture::D;
+    using Vector = typename TestFixture::Vector;
+    NeighbourList<D> list;
+    const std::vector<Vector> x{Vector::Zero(), Vector::Ones()};
+    auto message = [&](auto&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message([&] { list.build(x, {0.1}, 2, 2); }).find("1 smoothing lengths h for 2 particles"),
+              std::string::npos);
+    EXPECT_NE(message([&] { list.build(x, {0.1, 0.1}, 2, 3); }).find("nOwned = 3 outside [0, 2]"), std::string::npos);
+    EXPECT_NE(message([&] { list.build(x, {0.1, 0.1}, 0, 2); }).find("support 0"), std::string::npos);
+    EXPECT_NE(message([&] { list.build(x, {0.1, -1.0}, 2, 2); }).find("h of particle 1 is -1"), std::string::npos);
+    auto bad = x;
+    bad[1][0] = std::nan("");
+    EXPECT_NE(message([&] { list.build(bad, {0.1, 0.1}, 2, 2); }).find("particle 1 is not finite"), std::string::npos);
+    EXPECT_TRUE(list.needsRebuild(x, {0.1, 0.1})) << "a failed build leaves no valid list";
+    EXPECT_NE(message([] { NeighbourList<D>({.skinFraction = -0.1}); }).find("skinFraction"), std::string::npos);
+}
+
+}  // namespace
