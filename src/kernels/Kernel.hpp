@@ -11,14 +11,15 @@
 ///   in the local coordinate t in [0, 1]; W comes from the polynomial and dW/dr from its
 ///   derivative, so the table is itself C2 and dWdr is exactly the derivative of W. One extra
 ///   all-zero interval past the support makes the lookup branch-free (W = dWdr = 0 for
-///   q >= kappa). The interpolation error is h^6/46080 max|f^(6)| per interval, zero (to
+///   q >= kappa). The interpolation error is dq^6/46080 max|f^(6)| per interval, zero (to
 ///   rounding) for the cubic and quintic splines and Wendland C2, whose pieces are polynomials
 ///   of degree <= 5; for Wendland C4 (degree 8) the default table of 256 intervals gives
 ///   |W - W_exact| / max W = 8e-15 and |dW - dW_exact| / max |dW| = 3e-12, the other kernels
 ///   5e-15 and 6e-13 (rounding), measured in tests/unit/kernels/TableAccuracyTest.cpp. 256
 ///   intervals x 48 bytes = 12 kB: the table stays in L1 cache.
 ///
-///   Preconditions (not checked in the pair functions): r >= 0, h > 0. r is |x_i - x_j|.
+///   Preconditions (asserted only in debug builds): r >= 0, h > 0. r is |x_i - x_j|. An r past
+///   the support, or a NaN q, reads the zero interval: the lookup never leaves the table.
 ///   gradW(xij, r, h) = dW/dr xij / r is the gradient with respect to x_i of W(|x_i - x_j|, h)
 ///   when xij = x_i - x_j; it is zero at r = 0.
 ///
@@ -30,7 +31,7 @@
 ///
 /// References
 ///   J.M. Owen et al., Spheral, src/Kernel/TableKernel.hh; quintic Hermite interpolation:
-///   e.g. Burden & Faires, Numerical Analysis, sec. 3.4 (osculating polynomials).
+///   R.L. Burden, J.D. Faires, Numerical Analysis (Hermite / osculating polynomials).
 
 #include "kernels/KernelFunction.hpp"
 

@@ -5,7 +5,8 @@
 ///
 ///   Density, chosen by `density`:
 ///     summation         rho_i = sum_j m_j W_ij(h_i)                               (self included)
-///     continuity        drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+///     continuity        drho_i/dt = rho_i sum_j (m_j/rho_j) v_ij . grad_i W_ij  (volume-weighted:
+///                       a light particle is not driven by its heavy neighbours' masses)
 ///     generalised       the paper's equation 2 read per pair (see below), xi = 0.2 by default
 ///     ownMassSummation  rho_i = sum_j m*_j W_ij(h_i), m*_j = m_j for pairs of the same set,
 ///                       m_i across sets (Spheral's computeSPHSumMassDensity)
@@ -26,6 +27,9 @@
 ///     dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
 ///     de_i/dt =   sum_j m_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij          (`energy compatible`)
 ///     de_i/dt =   1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij  (`energy symmetric`)
+///   `pressureGradient interface` replaces p_i/rho_i^2 + p_j/rho_j^2 by (p_i + p_j)/(rho_i rho_j)
+///   in both (Colagrossi & Landrini 2003, J. Comput. Phys. 191:448): a uniform pressure then
+///   exerts no force across a density jump, which the standard form does at large density ratios.
 ///   Both conserve total energy in the semi-discrete equations with this momentum equation; the
 ///   first (the default) keeps each particle's pdV work its own and cannot heat a cold particle
 ///   through its neighbour's pressure.
@@ -50,6 +54,7 @@
 ///           xi               0.2;          // generalised only
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
+///           pressureGradient standard;     // standard | interface (large density ratios)
 ///           balsara          off;
 ///       }
 ///   }
@@ -94,6 +99,8 @@ public:
         eta_ = dict.getScalarOrDefault("eta", Dimensions::none(), 1.3);
         if (!(eta_ > 0)) throw Error("eta must be positive", dict.where("eta"));
         compatibleEnergy_ = dict.getWordOrDefault("energy", {"compatible", "symmetric"}, "compatible") == "compatible";
+        interfaceForm_ =
+            dict.getWordOrDefault("pressureGradient", {"standard", "interface"}, "standard") == "interface";
         balsara_ = dict.getSwitchOrDefault("balsara", false);
         typename NeighbourList<D>::Settings settings;
         settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
@@ -193,6 +200,28 @@ public:
             if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h[i] / a));
         }
         return dt;
+    }
+
+    std::string describeDeltaTLimit(const ParticleStore<D>& store) const override {
+        const auto& h = store.scalar("h");
+        const auto& accel = store.vector("dvdt");
+        const auto& signal = store.scalar("vsig");
+        Index worst = -1;
+        double dtMin = great;
+        for (Index i = 0; i < store.size(); ++i) {
+            double dt = signal[i] > 0 ? maxCo_ * h[i] / signal[i] : great;
+            if (accel[i].norm() > 0) dt = std::min(dt, 0.25 * std::sqrt(h[i] / accel[i].norm()));
+            if (dt < dtMin) {
+                dtMin = dt;
+                worst = i;
+            }
+        }
+        if (worst < 0) return {};
+        const auto& set = store.sets()[store.setOf(worst)];
+        return str() << "hydrodynamics limits dt to " << dtMin << " at particle " << worst - set.begin << " of set '"
+                     << set.name << "' (x = (" << store.vector("x")[worst].transpose() << "), h = " << h[worst]
+                     << ", rho = " << store.scalar("rho")[worst] << ", p = " << store.scalar("p")[worst]
+                     << ", signal speed = " << signal[worst] << ", |dv/dt| = " << accel[worst].norm() << ")";
     }
 
 private:
@@ -310,15 +339,17 @@ private:
                     if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
                     muMax = std::max(muMax, -mu);
                 }
-                const Real pj = p[j] / (rho[j] * rho[j]);
-                ai -= m[j] * (pi + pj + Pi) * gradW;
+                // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
+                const Real termI = interfaceForm_ ? p[i] / (rho[i] * rho[j]) : pi;
+                const Real termJ = interfaceForm_ ? p[j] / (rho[i] * rho[j]) : p[j] / (rho[j] * rho[j]);
+                ai -= m[j] * (termI + termJ + Pi) * gradW;
                 const Real work = vij.dot(gradW);
-                dei += m[j] * (compatibleEnergy_ ? (pi + 0.5 * Pi) : 0.5 * (pi + pj + Pi)) * work;
-                drhoi += m[j] * work;
+                dei += m[j] * (compatibleEnergy_ ? (termI + 0.5 * Pi) : 0.5 * (termI + termJ + Pi)) * work;
+                drhoi += m[j] / rho[j] * work;
             }
             a[i] += ai;
             dedt[i] += dei;
-            if (drhodt) drhodt[i] += drhoi;
+            if (drhodt) drhodt[i] += rho[i] * drhoi;
             vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMax);
         }
     }
@@ -362,6 +393,7 @@ private:
     bool variableH_ = false;
     Real eta_ = 1.3;
     bool compatibleEnergy_ = true;
+    bool interfaceForm_ = false;
     bool balsara_ = false;
     long long resortInterval_ = 10;
     double maxCo_ = 0.3;

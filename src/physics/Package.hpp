@@ -67,6 +67,8 @@ public:
     virtual void run(Stage stage, ParticleStore<D>& store, double t) = 0;
     /// Largest stable time step this package allows (great = no limit).
     virtual double maxDeltaT(const ParticleStore<D>& /*store*/) const { return great; }
+    /// Which particle sets this package's limit, and why (for the diagnosis of a collapsing step).
+    virtual std::string describeDeltaTLimit(const ParticleStore<D>& /*store*/) const { return {}; }
 
 private:
     std::string name_;

@@ -86,6 +86,7 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
         warning("writeCompression is not supported for particle field files: they are written uncompressed "
                 "(the VTK output is zlib-compressed)",
                 case_.controlDict.where("writeCompression"));
+    collapseFraction_ = case_.controlDict.getScalarOrDefault("deltaTCollapse", Dimensions::none(), 1e-6);
     logInterval_ = std::max(1LL, case_.controlDict.getOrDefault<long long>("logInterval", 1));
 
     // Fields: integrator first, then each package, then whatever the start time holds.
@@ -271,7 +272,21 @@ int Solver<D>::run() {
         if (stopSignal() != 0) time_.requestStop(StopAt::writeNow);
 
         const double t0 = time_.value();
-        const double dt = time_.setDeltaT(stableDeltaT());
+        const double stable = stableDeltaT();
+        if (firstStableDeltaT_ == 0) firstStableDeltaT_ = stable;
+        if (stable < collapseFraction_ * firstStableDeltaT_) {
+            std::ostringstream os;
+            os << "The time step collapsed to " << stable << " (below " << collapseFraction_ << " x the first step's "
+               << firstStableDeltaT_ << ") at time " << time_.name() << " (step " << time_.index()
+               << "): the run is unstable.";
+            for (const auto& p : packages_) {
+                const std::string why = p->describeDeltaTLimit(store_);
+                if (!why.empty()) os << "\n    " << why;
+            }
+            os << "\n    last good write: " << (lastWrite_.empty() ? time_.startTimeName() : lastWrite_);
+            throw Error(os.str());
+        }
+        const double dt = time_.setDeltaT(stable);
         time_.advance();
         const bool printing = time_.index() % logInterval_ == 0 || time_.writeTime() || !time_.running();
         if (printing) log_ << "Time = " << time_.name() << "\n\n";

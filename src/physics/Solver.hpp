@@ -20,6 +20,8 @@
 ///     system/controlDict: the OpenFOAM keywords (see time/Time.hpp) plus
 ///         `logInterval N;`  print the step report every N steps (default 1)
 ///         `vtk on;`         VTK output at write times (default on; off = time directories only)
+///         `deltaTCollapse 1e-6;`  stop with a diagnosis when the stable step falls below this
+///                           fraction of the first step's (an unstable run)
 
 #include "core/CommandLine.hpp"
 #include "core/Dictionary.hpp"
@@ -86,6 +88,8 @@ private:
     FunctionObjectList<D> functions_;
     bool ratesCurrent_ = false;
     long long logInterval_ = 1;
+    double collapseFraction_ = 1e-6;
+    double firstStableDeltaT_ = 0;
     std::string lastWrite_;
     std::map<std::string, double> stageSeconds_;
 };

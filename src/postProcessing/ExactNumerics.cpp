@@ -111,6 +111,8 @@ Real exactIntegrate(const std::function<Real(Real)>& f, Real a, Real b, Real rel
     Real value = first.value, error = first.error;
     pieces.push(first);
     while (error > std::max(absTol, relTol * std::abs(value))) {
+        if (!std::isfinite(value) || !std::isfinite(error))
+            throw Error(str() << "exactIntegrate: the integrand is not finite on [" << a << ", " << b << "]");
         if (static_cast<int>(pieces.size()) >= maxIntervals)
             throw Error(str() << "exactIntegrate: no convergence on [" << a << ", " << b << "] with " << maxIntervals
                               << " intervals (estimate " << value << ", error " << error << ")");
@@ -123,6 +125,8 @@ Real exactIntegrate(const std::function<Real(Real)>& f, Real a, Real b, Real rel
         pieces.push(left);
         pieces.push(right);
     }
+    if (!std::isfinite(value) || !std::isfinite(error))
+        throw Error(str() << "exactIntegrate: the integrand is not finite on [" << a << ", " << b << "]");
     // Re-add the pieces from scratch: the running sum collects rounding over many updates.
     Real sum = 0;
     std::vector<Real> values;

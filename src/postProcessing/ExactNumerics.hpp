@@ -26,7 +26,8 @@ Real exactBrentRoot(const std::function<Real(Real)>& f, Real a, Real b, Real xto
 
 /// Integral of f over [a, b] by adaptive 7-15 Gauss-Kronrod quadrature: intervals are bisected
 /// until the Kronrod-Gauss difference summed over all intervals is below
-/// max(absTol, relTol |I|). Error if that is not reached in maxIntervals intervals.
+/// max(absTol, relTol |I|). Error if that is not reached in maxIntervals intervals, or if the
+/// integrand is not finite at a node.
 Real exactIntegrate(const std::function<Real(Real)>& f, Real a, Real b, Real relTol, Real absTol = 0,
                     int maxIntervals = 2000);
 

@@ -50,19 +50,22 @@ SedovExact::SedovExact(int geometry, Real gamma) : j_(geometry), gamma_(gamma) {
     // Energy integrals over q = ln x2 (Kamm & Timmes eqs. 56-57 with dlambda = lambda dlnlambda/dq dq),
     // cut where lambda^j < 1e-18: the rest contributes below double precision.
     const Real qMin = solveQ(std::log(1e-18) / j);
+    // Near gamma = 2 the exponents a4, a5 ~ 1/(2 - gamma) amplify rounding: loosen the tolerance to
+    // what the integrand can deliver.
+    const Real relTol = special_ ? 1e-12 : std::max(1e-12, 1e-14 / std::abs(2 - g));
     const Real z = 8 / ((j + 2) * (j + 2) * (g + 1));
     J1_ = exactIntegrate(
         [&](Real q) {
             const Logs L = evaluate(q);
             return std::exp((j + 2) * L.lnLambda + L.lnG) * L.dlnLambda * b_ * L.V * L.V;
         },
-        qMin, 0, 1e-13);
+        qMin, 0, relTol);
     J2_ = exactIntegrate(
         [&](Real q) {
             const Logs L = evaluate(q);
             return std::exp(j * L.lnLambda + L.lnH) * L.dlnLambda * z;
         },
-        qMin, 0, 1e-13);
+        qMin, 0, relTol);
     alpha_ = j_ == 1 ? 0.5 * J1_ + J2_ / (g - 1) : (j - 1) * pi * (J1_ + 2 * J2_ / (g - 1));
 }
 

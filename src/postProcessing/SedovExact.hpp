@@ -22,7 +22,8 @@
 ///
 ///   with S_j = 1, 2 pi, 4 pi (ExactPack/Kamm convention: planar energy is per unit area of ONE
 ///   half-space x > 0; a full symmetric slab holds 2E), is integrated over q by adaptive
-///   Gauss-Kronrod quadrature to a relative 1e-13 (the integrand decays exponentially in q).
+///   Gauss-Kronrod quadrature to an estimated relative 1e-12 (the Kronrod-Gauss difference,
+///   which overestimates the error of the 15-point rule; the integrand decays exponentially in q).
 ///
 ///   Supported range (documented restriction): any gamma > 1 for j = 1, 2 and 1 < gamma < 7 for
 ///   j = 3. For j = 3 and gamma >= 7 the solution has a vacuum core (Kamm & Timmes' "vacuum" and

@@ -277,5 +277,26 @@ class RunControl(unittest.TestCase):
         run("sphPostProcess", "-func", "discAverage", "-time", "0.5:1", "-overwrite", case=case.root, check=0)
 
 
+class Hydrodynamics(unittest.TestCase):
+    def test_one_and_two_threads_give_the_same_result_bit_for_bit(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            results = []
+            for threads in ("1", "2"):
+                case = os.path.join(tmp, "sod" + threads)
+                shutil.copytree(os.path.join(SOURCE, "tutorials", "hydro", "sodShockTube1D"), case)
+                edit(os.path.join(case, "system", "controlDict"), "endTime         0.2;", "endTime         0.05;")
+                env = dict(os.environ, OMP_NUM_THREADS=threads)
+                for app in ("eraCaseSetup", "sphSolve"):
+                    subprocess.run([os.path.join(BIN, app), "-case", case, "-noFunctionObjects"][: 3 if app ==
+                                   "eraCaseSetup" else 4], env=env, check=True, capture_output=True)
+                results.append({(body, field): read_bytes(os.path.join(case, "0.05", "particles", body, field))
+                                for body in ("left", "right") for field in ("x", "v", "rho", "e", "p")})
+            for key in results[0]:
+                self.assertEqual(results[0][key], results[1][key], f"{key} differs between 1 and 2 threads")
+        finally:
+            shutil.rmtree(tmp)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
+#include <limits>
 #include <random>
 
 using namespace era;
@@ -115,7 +115,8 @@ TEST(KernelSymmetry, ContinuousAtKnotsAndSupport) {
                 EXPECT_NEAR(kernel.W(k - eps, 1), kernel.W(k + eps, 1), 1e-9 * w0) << name << " D=" << D;
                 EXPECT_NEAR(kernel.dWdr(k - eps, 1), kernel.dWdr(k + eps, 1), 1e-9 * dwScale) << name << " D=" << D;
             }
-            for (Real r : {kernel.support(), kernel.support() + 1e-12, 2 * kernel.support(), 1e30}) {
+            for (Real r : {kernel.support(), kernel.support() + 1e-12, 2 * kernel.support(), 1e30,
+                           std::numeric_limits<Real>::infinity(), std::numeric_limits<Real>::quiet_NaN()}) {
                 EXPECT_EQ(kernel.W(r, 1), 0) << name << " D=" << D << " r=" << r;
                 EXPECT_EQ(kernel.dWdr(r, 1), 0) << name << " D=" << D << " r=" << r;
             }

@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""Static contact discontinuity: pressure blip and velocity noise for each density policy.
+
+For density ratios 10 and 100 and each policy, a copy of the case is set up and run; the last
+VTK output gives max|p - p0|/p0 and max|v|/c_dense over particles in [0.3, 0.7].
+Fails when the best policy's blip at ratio 100 exceeds 5 % (the issue's target), or when a
+policy's result grows past the threshold measured for it (THRESHOLDS below).
+"""
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+case = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
+policies = ["summation", "continuity", "generalised", "ownMassSummation"]
+forms = ["standard", "interface"]
+ratios = [10, 100]
+# blips measured at t = 0.05 (README.md), with margins: exceeding one means a regression
+THRESHOLDS = {
+    ("continuity", "interface", 100): 1e-3,    # measured 0.0000
+    ("generalised", "interface", 100): 0.005,  # measured 0.0035
+    ("ownMassSummation", "interface", 100): 0.005,  # measured 0.0035
+    ("generalised", "interface", 10): 0.005,   # measured 0.0035
+}
+
+
+def replace(path, pattern, new):
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(pattern, new, text)
+    assert n == 1, (path, pattern)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def read_sets(run):
+    out = {}
+    for s in ("dense", "light"):
+        f = sorted(glob.glob(os.path.join(run, "VTK", s, s + "_*.vtp")))[-1]
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(f)
+        r.Update()
+        o = r.GetOutput()
+        pd = o.GetPointData()
+        out[s] = dict(x=vtk_to_numpy(o.GetPoints().GetData())[:, 0], p=vtk_to_numpy(pd.GetArray("p")),
+                      v=vtk_to_numpy(pd.GetArray("v"))[:, 0], rho=vtk_to_numpy(pd.GetArray("rho")))
+    return out
+
+
+results = {}
+runs = os.path.join(case, "validation", "runs")
+shutil.rmtree(runs, ignore_errors=True)
+for ratio in ratios:
+  for form in forms:
+    for policy in policies:
+        run = os.path.join(runs, f"{policy}_{form}_{ratio}")
+        shutil.copytree(case, run, ignore=shutil.ignore_patterns("validation", "VTK", "postProcessing", "log.*",
+                                                                   "[0-9]*"))
+        replace(os.path.join(run, "constant", "sphProperties"), r"density\s+\w+;", f"density          {policy};")
+        replace(os.path.join(run, "constant", "sphProperties"), r"pressureGradient\s+\w+;", f"pressureGradient {form};")
+        setup = os.path.join(run, "system", "caseSetupDict")
+        replace(setup, r"rho         0\.01;.*", f"rho         {1.0 / ratio};")
+        replace(setup, r"e           250;.*", f"e           {2.5 * ratio};")
+        for app in ("eraCaseSetup", "sphSolve"):
+            p = subprocess.run([app, "-case", run], capture_output=True, text=True)
+            if p.returncode != 0:
+                print(p.stdout[-2000:], p.stderr[-2000:])
+                sys.exit(f"{app} failed for {policy}, ratio {ratio}")
+        sets = read_sets(run)
+        x = np.concatenate([sets[s]["x"] for s in sets])
+        p = np.concatenate([sets[s]["p"] for s in sets])
+        v = np.concatenate([sets[s]["v"] for s in sets])
+        sel = (x > 0.3) & (x < 0.7)
+        blip = np.abs(p[sel] - 1.0).max()
+        noise = np.abs(v[sel]).max() / np.sqrt(1.4)  # in units of the dense gas' sound speed
+        results[(policy, form, ratio)] = (blip, noise)
+
+print(f"{'density policy':18s} {'pressureGradient':>16s} {'ratio':>6s} {'max|p-1|':>10s} {'max|v|/c':>10s}")
+for ratio in ratios:
+    for form in forms:
+        for policy in policies:
+            blip, noise = results[(policy, form, ratio)]
+            print(f"{policy:18s} {form:>16s} {ratio:6d} {blip:10.4f} {noise:10.4f}")
+
+failed = False
+best = min(results[(policy, form, 100)][0] for policy in policies for form in forms)
+print(f"best blip at ratio 100: {best:.4f} (target < 0.05)")
+if best >= 0.05:
+    failed = True
+for key, limit in THRESHOLDS.items():
+    if results[key][0] > limit:
+        print(f"FAIL {key}: blip {results[key][0]:.4f} > measured threshold {limit}")
+        failed = True
+shutil.rmtree(runs, ignore_errors=True)
+sys.exit(1 if failed else 0)
