@@ -49,6 +49,10 @@ function(era_add_library name)
     target_link_libraries(era_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
+# `. eraRunFunctions` in a tutorial's Allrun finds this build's source tree from the PATH.
+configure_file(etc/eraRunFunctions.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/eraRunFunctions @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
 add_subdirectory(src)
 add_subdirectory(applications)
 

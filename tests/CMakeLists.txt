@@ -13,7 +13,7 @@ foreach(dir ${unitDirs})
             target_link_libraries(unit_${lib} PRIVATE era::${lib} GTest::gtest_main)
             target_compile_definitions(unit_${lib} PRIVATE
                 ERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ERA_TEST_DATA="${dir}/data")
-            gtest_discover_tests(unit_${lib} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+            gtest_discover_tests(unit_${lib} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
         endif()
     endif()
 endforeach()

@@ -31,6 +31,10 @@ struct Body {
     Lattice::Type lattice = Lattice::Type::cartesian;
     Real dx = 0, hdx = 0, rho = 0, e = 0;
     Vector3 v = Vector3::Zero();
+    bool radial = false;             ///< radialVelocity given
+    Vector3 radialCentre = Vector3::Zero();
+    Real radialSpeed = 0;            ///< along the unit vector from the centre (negative: inward)
+    Real totalEnergy = -1;           ///< totalEnergy given (>= 0): e = totalEnergy / body mass
     Real cellVolume = 0;
     std::vector<Vector3> points;  ///< world positions, 3 components
 };
@@ -82,6 +86,19 @@ Body readBody(const Dictionary& bodies, const std::string& name, const Dictionar
     b.v = truncateToDim(b.v, D);
     b.e = dict.getScalarOrDefault("e", Dimensions::specificEnergy(), 0);
     if (!std::isfinite(b.e)) throw Error("'e' must be finite", dict.where("e"));
+    if (const Dictionary* radial = dict.findDict("radialVelocity")) {
+        b.radial = true;
+        b.radialCentre = truncateToDim(radial->getVectorOrDefault("centre", Dimensions::length(), Vector3::Zero()), D);
+        b.radialSpeed = radial->getScalar("speed", Dimensions::velocity());
+        if (!std::isfinite(b.radialSpeed)) throw Error("'speed' must be finite", radial->where("speed"));
+    }
+    if (dict.found("totalEnergy")) {
+        if (dict.found("e"))
+            throw Error(str() << "Body '" << name << "' gives both 'e' and 'totalEnergy'; give one", dict.where("totalEnergy"));
+        b.totalEnergy = dict.getScalar("totalEnergy", Dimensions::make(1, 2, -2));
+        if (!(b.totalEnergy >= 0) || !std::isfinite(b.totalEnergy))
+            throw Error("'totalEnergy' must be >= 0", dict.where("totalEnergy"));
+    }
 
     b.shape = Geometry::New(dict.subDict("geometry"), D);
     if (dict.found("transform"))
@@ -221,6 +238,11 @@ ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<
             const Vector3& p = b.points[k];
             x[i] = toDim<D>(p);
             v[i] = vb;
+            if (b.radial) {
+                const Vector d = toDim<D>(p) - toDim<D>(b.radialCentre);
+                const Real r = d.norm();
+                if (r > 0) v[i] += b.radialSpeed / r * d;
+            }
             // Axisymmetric: the particle stands for the ring of cross-section cellVolume at radius r.
             m[i] = b.rho * b.cellVolume * (axisymmetric ? 2 * std::numbers::pi * std::max<Real>(p[0], 0) : 1);
             rho[i] = b.rho;
@@ -229,6 +251,8 @@ ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<
             id[i] = i;
             mass += m[i];
         }
+        if (b.totalEnergy >= 0)
+            for (std::size_t k = 0; k < b.points.size(); ++k) e[begin + static_cast<Index>(k)] = b.totalEnergy / mass;
         if (summary)
             summary->push_back(BodySummary{b.name, b.material, static_cast<Index>(b.points.size()), mass, b.dx});
     }

@@ -25,6 +25,9 @@
 ///               rho       7850 [kg/m^3];       // required, > 0
 ///               v         (0 -500 0) [m/s];    // default (0 0 0); components beyond D ignored
 ///               e         0 [J/kg];            // default 0
+///               // or totalEnergy 1 [J];          // e = totalEnergy / body mass (2D planar: J/m)
+///               radialVelocity { centre (0 0 0); speed -1 [m/s]; }   // optional, added to v:
+///                                                  // speed along the unit vector from the centre
 ///           }
 ///       }
 ///

@@ -27,12 +27,12 @@ CommandLine::CommandLine(std::string program, std::string description)
         ("strict", "treat warnings (e.g. unused dictionary keywords) as errors");
 }
 
-void CommandLine::addTimeSelection() {
+void CommandLine::addTimeSelection(bool noZero) {
     options_.add_options()                                                                           //
         ("time", po::value<std::string>()->value_name("RANGES"),
          "select times: '0.1:0.5', '0.1,0.2', ':0.3 0.5:', 'none'")  //
-        ("latestTime", "select the latest time")                      //
-        ("noZero", "exclude the 0 directory");
+        ("latestTime", "select the latest time");
+    if (noZero) options_.add_options()("noZero", "exclude the 0 directory");
 }
 
 void CommandLine::addFunctionObjectSwitch() {
@@ -78,7 +78,9 @@ void CommandLine::parse(int argc, char** argv) {
     const int style = (po::command_line_style::default_style | po::command_line_style::allow_long_disguise) &
                       ~po::command_line_style::allow_guessing;
     try {
-        po::store(po::command_line_parser(argc, argv).options(options_).style(style).run(), values_);
+        const po::positional_options_description noPositional;  // stray words are errors
+        po::store(po::command_line_parser(argc, argv).options(options_).positional(noPositional).style(style).run(),
+                  values_);
         po::notify(values_);
     } catch (const po::error& e) {
         std::string message = e.what();

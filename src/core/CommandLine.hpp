@@ -32,8 +32,8 @@ class CommandLine {
 public:
     CommandLine(std::string program, std::string description);
 
-    /// -time RANGES, -latestTime, -noZero.
-    void addTimeSelection();
+    /// -time RANGES, -latestTime and (if `noZero`) -noZero.
+    void addTimeSelection(bool noZero = true);
     /// -noFunctionObjects.
     void addFunctionObjectSwitch();
     /// A switch without a value.

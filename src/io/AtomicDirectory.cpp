@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/AtomicDirectory.hpp"
 
+#include <fcntl.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include "core/Error.hpp"
 
 #include <fstream>
@@ -45,30 +52,47 @@ AtomicDirectory::~AtomicDirectory() {
     fs::remove_all(temporary_, ec);
 }
 
+namespace {
+/// fsync a file or directory; errors are ignored (a best effort on file systems without it).
+void syncPath(const fs::path& p) {
+    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
+void syncTree(const fs::path& dir) {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+        if (it->is_regular_file(ec)) syncPath(it->path());
+    syncPath(dir);
+}
+}  // namespace
+
 void AtomicDirectory::commit() {
     if (committed_) return;
     std::error_code ec;
-    const fs::path old = hiddenSibling(target_, ".old");
+    // The new directory's contents reach the disk before it takes the target's name.
+    syncTree(temporary_);
     const bool replacing = fs::exists(fs::symlink_status(target_, ec));
     if (replacing) {
-        fs::remove_all(old, ec);
-        fs::rename(target_, old, ec);
-        if (ec)
-            throw Error(str() << "cannot move \"" << target_.string() << "\" aside to \"" << old.string()
-                              << "\": " << ec.message());
+        // Swap the complete new directory and the complete old one in one atomic step: at every
+        // moment a complete directory carries the name (a kill -9 here loses nothing).
+        if (::renameat2(AT_FDCWD, temporary_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0)
+            throw Error(str() << "cannot exchange \"" << temporary_.string() << "\" with \"" << target_.string()
+                              << "\": " << std::strerror(errno));
+        committed_ = true;
+        syncPath(target_.parent_path().empty() ? fs::path(".") : target_.parent_path());
+        fs::remove_all(temporary_, ec);  // now the old directory
+        return;
     }
     fs::rename(temporary_, target_, ec);
-    if (ec) {
-        const std::string why = ec.message();
-        if (replacing) {
-            std::error_code back;
-            fs::rename(old, target_, back);  // put the complete old directory back
-        }
+    if (ec)
         throw Error(str() << "cannot rename \"" << temporary_.string() << "\" to \"" << target_.string()
-                          << "\": " << why);
-    }
+                          << "\": " << ec.message());
     committed_ = true;
-    if (replacing) fs::remove_all(old, ec);
+    syncPath(target_.parent_path().empty() ? fs::path(".") : target_.parent_path());
 }
 
 void AtomicDirectory::writeFile(const fs::path& file, const std::string& content) {

@@ -99,7 +99,9 @@ template <int D>
 const FieldInfo& ParticleStore<D>::info(const std::string& name) const {
     for (const auto& i : infos_)
         if (i.name == name) return i;
-    missing(name, FieldType::Scalar);
+    std::vector<std::string> names;
+    for (const auto& i : infos_) names.push_back(i.name);
+    throw Error(str() << "No particle field '" << name << "'; registered fields are " << joinChoices(names));
 }
 
 #define ERA_STORE_ACCESSOR(Type, fn, storage, kind)                                     \
@@ -160,10 +162,13 @@ template <int D>
 void ParticleStore<D>::permute(const std::vector<Index>& perm) {
     if (static_cast<Index>(perm.size()) != size_)
         throw Error(str() << "Permutation of " << perm.size() << " entries for " << size_ << " particles");
+    std::vector<char> seen(static_cast<std::size_t>(size_), 0);
     for (const auto& s : sets_)
-        for (Index k = s.begin; k < s.end; ++k)
+        for (Index k = s.begin; k < s.end; ++k) {
             if (perm[k] < s.begin || perm[k] >= s.end)
                 throw Error(str() << "Permutation moves particle " << perm[k] << " out of set '" << s.name << "'");
+            if (seen[perm[k]]++) throw Error(str() << "Permutation takes particle " << perm[k] << " twice");
+        }
     forEachArray([&](auto& array, auto) {
         auto copy = array;
         for (Index k = 0; k < size_; ++k) array[k] = copy[perm[k]];

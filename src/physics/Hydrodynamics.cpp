@@ -55,6 +55,8 @@
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
+///           skin             0.1;          // neighbour-list skin, fraction of the support radius
+///           resortInterval   50;           // steps between spatial re-sorts (0: never)
 ///           balsara          off;
 ///       }
 ///   }
@@ -105,7 +107,7 @@ public:
         typename NeighbourList<D>::Settings settings;
         settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
         list_ = NeighbourList<D>(settings);
-        resortInterval_ = dict.getOrDefault<long long>("resortInterval", 10);
+        resortInterval_ = dict.getOrDefault<long long>("resortInterval", 50);
 
         if (!context.materials)
             throw Error("hydrodynamics needs constant/materialProperties with the equation of state of each material",
@@ -155,16 +157,17 @@ public:
         return {Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces};
     }
 
-    void beginStep(ParticleStore<D>& store) override {
+    /// Re-sort along a space-filling curve every `resortInterval` steps of the global step index,
+    /// so that a restarted run re-sorts at the same steps as an uninterrupted one (the order of
+    /// the particles, and so of every sum, is then the same: the restart is exact).
+    void beginStep(ParticleStore<D>& store, long long stepIndex) override {
+        if (resortInterval_ <= 0 || stepIndex % resortInterval_ != 0) return;
         const auto& x = store.vector("x");
         const auto& h = store.scalar("h");
-        if (!list_.needsRebuild(x, h)) return;
-        if (resortInterval_ > 0 && static_cast<long long>(list_.builds()) % resortInterval_ == 0) {
-            std::vector<std::pair<Index, Index>> ranges;
-            for (const auto& s : store.sets()) ranges.emplace_back(s.begin, s.end);
-            const Real hMax = h.empty() ? 1 : *std::max_element(h.begin(), h.end());
-            store.permute(NeighbourList<D>::spatialOrder(x, ranges, kernel_.support() * hMax));
-        }
+        std::vector<std::pair<Index, Index>> ranges;
+        for (const auto& s : store.sets()) ranges.emplace_back(s.begin, s.end);
+        const Real hMax = h.empty() ? 1 : *std::max_element(h.begin(), h.end());
+        store.permute(NeighbourList<D>::spatialOrder(x, ranges, kernel_.support() * hMax));
         list_.build(store.vector("x"), store.scalar("h"), kernel_.support(), store.size());
     }
 

@@ -60,7 +60,8 @@ public:
     virtual void initialise(ParticleStore<D>& /*store*/) {}
     /// Before each step, outside the integrator: the one place where a package may reorder or
     /// remove particles (spatial re-sorting).
-    virtual void beginStep(ParticleStore<D>& /*store*/) {}
+    /// `stepIndex` is the global index of the step about to be taken (restart-independent).
+    virtual void beginStep(ParticleStore<D>& /*store*/, long long /*stepIndex*/) {}
     /// The stages this package takes part in.
     virtual std::vector<Stage> stages() const = 0;
     /// Contribute to `stage` at time t (rate fields are summed into).

@@ -41,8 +41,14 @@ std::string formatSeconds(double s) {
 }  // namespace
 
 void installStopHandlers() {
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
+    // One signal asks for a clean stop; the handler is then reset, so a second one ends the run
+    // at once (a step that never finishes can still be interrupted).
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
 }
 
 int stopSignal() { return receivedSignal; }
@@ -72,6 +78,12 @@ SolverCase::SolverCase(const CommandLine& args) : layout(args.caseDir()) {
         }
         if (used != options.startTime.size())
             throw Error("-time takes one time to start from, not '" + options.startTime + "'");
+        if (!layout.findTime(value)) {
+            std::vector<std::string> names;
+            for (const auto& t : layout.times()) names.push_back(t.name);
+            throw Error("-time " + options.startTime + " (command line): no such time directory in " +
+                        layout.root().string() + "; the times are " + joinChoices(names));
+        }
         controlDict.set("startTime", value);
     }
     time = std::make_unique<Time>(layout, controlDict);
@@ -82,6 +94,15 @@ template <int D>
 Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     : case_(sphCase), log_(log), time_(*sphCase.time) {
     const fs::path startDir = case_.layout.timePath(time_.startTimeName());
+    if (time_.endTime() <= time_.startTime())
+        warning(str() << "endTime " << time_.endTime() << " is not after the start time " << time_.startTime()
+                      << ": there is nothing to do",
+                case_.controlDict.where("endTime"));
+    if (time_.writeFormat() == WriteFormat::ascii && time_.writePrecision() < 17)
+        warning(str() << "writeFormat ascii with writePrecision " << time_.writePrecision()
+                      << ": the time directories round the state, so a restart from them is not exact "
+                      << "(use binary, or writePrecision 17)",
+                case_.controlDict.where("writePrecision"));
     if (time_.writeCompression())
         warning("writeCompression is not supported for particle field files: they are written uncompressed "
                 "(the VTK output is zlib-compressed)",
@@ -116,12 +137,12 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     for (const auto& f : store_.fields())
         if (std::find(required.begin(), required.end(), f.name) == required.end()) optional.push_back(f.name);
     readParticleFields(startDir, store_, optional);
-    std::vector<std::string> rates{"dvdt"};
-    for (const auto& p : evolved_.scalars) rates.push_back(p.rate);
-    for (const auto& p : evolved_.vectors) rates.push_back(p.rate);
+    // The stored rates and derived fields are used only if every one of them was read, for every
+    // set; otherwise the first evaluation computes them all.
     ratesCurrent_ = !store_.sets().empty();
-    for (const auto& r : rates)
-        if (!fs::exists(startDir / "particles" / store_.sets().front().name / r)) ratesCurrent_ = false;
+    for (const auto& set : store_.sets())
+        for (const auto& f : optional)
+            if (store_.info(f).write && !fs::exists(startDir / "particles" / set.name / f)) ratesCurrent_ = false;
 
     for (auto& p : packages_) p->initialise(store_);
 
@@ -132,7 +153,8 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     fo.writePrecision = time_.writePrecision();
     const Dictionary* functions =
         case_.options.functionObjects ? case_.controlDict.findDict("functions") : nullptr;
-    if (!case_.options.functionObjects) case_.controlDict.markAllUsed();
+    if (!case_.options.functionObjects)
+        if (const Dictionary* skipped = case_.controlDict.findDict("functions")) skipped->markAllUsed();
     functions_ = FunctionObjectList<D>(functions, fo);
     if (case_.controlDict.getSwitchOrDefault("vtk", true) && !functions_.hasType("vtk")) {
         Dictionary vtk("system/controlDict/vtk", case_.layout.system("controlDict").string());
@@ -291,7 +313,7 @@ int Solver<D>::run() {
         const bool printing = time_.index() % logInterval_ == 0 || time_.writeTime() || !time_.running();
         if (printing) log_ << "Time = " << time_.name() << "\n\n";
 
-        for (auto& p : packages_) p->beginStep(store_);
+        for (auto& p : packages_) p->beginStep(store_, time_.index());
         const auto start = std::chrono::steady_clock::now();
         integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);
         stageSeconds_["integrate"] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

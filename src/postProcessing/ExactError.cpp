@@ -88,20 +88,20 @@ ExactError<D>::ExactError(const std::string& name, const Dictionary& dict, const
 
 template <int D>
 void ExactError<D>::prepare(const ParticleStore<D>& store) {
-    auto require = [&](const std::string& field, FieldType type, const std::string& why) {
+    auto require = [&](const std::string& field, FieldType type, const std::string& why, const SourceLocation& at) {
         if (!store.has(field) || store.info(field).type != type)
             throw Error(str() << "exactError '" << this->name() << "': the particles have no " << fieldTypeName(type)
                               << " field '" << field << "' (" << why << ")",
-                        fieldsWhere_);
+                        at);
     };
-    require("x", FieldType::Vector, "positions");
-    require("m", FieldType::Scalar, "mass, for the weights m/rho");
-    require("rho", FieldType::Scalar, "density, for the weights m/rho");
+    require("x", FieldType::Vector, "positions", this->where());
+    require("m", FieldType::Scalar, "mass, for the weights m/rho", this->where());
+    require("rho", FieldType::Scalar, "density, for the weights m/rho", this->where());
     storeHasP_ = store.has("p") && store.info("p").type == FieldType::Scalar;
     for (Field f : fields_) {
-        if (f == Field::v) require("v", FieldType::Vector, "velocity");
-        if (f == Field::e) require("e", FieldType::Scalar, "specific internal energy");
-        if (f == Field::p && !storeHasP_) require("e", FieldType::Scalar, "to form p = (gamma-1) rho e");
+        if (f == Field::v) require("v", FieldType::Vector, "velocity", fieldsWhere_);
+        if (f == Field::e) require("e", FieldType::Scalar, "specific internal energy", fieldsWhere_);
+        if (f == Field::p && !storeHasP_) require("e", FieldType::Scalar, "to form p = (gamma-1) rho e", fieldsWhere_);
     }
 }
 

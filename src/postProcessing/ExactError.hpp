@@ -26,10 +26,13 @@
 ///   (1/N) sum |f_i - f(x_i)|, the midpoint-rule value of (1/L) Int |f - f_exact| dx; in 2D/3D
 ///   it is the volume integral of |f - f_exact| over the selected region divided by its volume.
 ///   The weights use the particle density, so a density error moves the weights slightly: the
-///   norm is that of the particle approximation, not of a fixed mesh.
+///   norm is that of the particle approximation, not of a fixed mesh. In an axisymmetric case the
+///   weights are whatever m/rho is there (a ring volume if the particle mass includes 2 pi r).
+///   Sedov's exact e is infinite at r = 0 (rho -> 0): leave the centre out with `range` when
+///   comparing e.
 ///
-///   For sedov and noh the row also holds the shock: the exact radius, the radius of the particle
-///   of largest density, the radius where the density first exceeds (rho_a + rho_b)/2 when
+///   For sedov and noh the row also holds the shock: the exact radius, the radius of the
+///   outermost particle of largest density, the radius where the density first exceeds (rho_a + rho_b)/2 when
 ///   scanning the particles from the outside inward (linear interpolation between that particle
 ///   and the previous one), and the largest density. rho_b is the exact post-shock density and
 ///   rho_a the exact density just ahead of the shock: rho0 for Sedov, the compressed inflow
@@ -38,7 +41,7 @@
 ///   Output: postProcessing/<name>/<startTime>/exactError.dat, tab-separated, one row per sample:
 ///
 ///       # exactError sod: riemann left (rho u p) = (1 0 1) gamma 1.4, right ... x0 0.5; ...
-///       # weights m/rho; x along axis 0 in [0.1, 0.9]; L1 = sum(w|f-fe|)/sum(w), ...
+///       # weights m/rho; coordinate x[0] in [0.1, 0.9]; L1 = sum(w|f-fe|)/sum(w), ...
 ///       # Time	L1(rho)	L2(rho)	Linf(rho)	L1(v)	...	count
 ///       0.2	0.0031	0.011	0.09	...	800
 ///

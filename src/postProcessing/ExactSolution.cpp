@@ -13,6 +13,8 @@ namespace era {
 
 namespace {
 
+std::string num(Real v) { return formatNumber(v, 10); }
+
 const char* geometryName(int j) { return j == 1 ? "planar" : j == 2 ? "cylindrical" : "spherical"; }
 
 Real readGamma(const Dictionary& dict) {
@@ -63,10 +65,10 @@ public:
     std::string describe() const override {
         const GasState& l = riemann_.left();
         const GasState& r = riemann_.right();
-        return str() << "riemann left (rho u p) = (" << l.rho << ' ' << l.u << ' ' << l.p << ") gamma "
-                     << riemann_.gammaLeft() << ", right (" << r.rho << ' ' << r.u << ' ' << r.p << ") gamma "
-                     << riemann_.gammaRight() << ", x0 " << x0_ << "; p* " << formatNumber(riemann_.pStar(), 10)
-                     << " u* " << formatNumber(riemann_.uStar(), 10);
+        return str() << "riemann left (rho u p) = (" << num(l.rho) << ' ' << num(l.u) << ' ' << num(l.p) << ") gamma "
+                     << num(riemann_.gammaLeft()) << ", right (" << num(r.rho) << ' ' << num(r.u) << ' ' << num(r.p)
+                     << ") gamma " << num(riemann_.gammaRight()) << ", x0 " << num(x0_) << "; p* " << num(riemann_.pStar())
+                     << " u* " << num(riemann_.uStar());
     }
 
 private:
@@ -100,8 +102,8 @@ public:
         return ShockFront{sedov_.shockRadius(energy_, rho0_, t), rho0_, sedov_.postShockDensity(rho0_)};
     }
     std::string describe() const override {
-        return str() << "sedov " << geometryName(sedov_.geometry()) << " gamma " << sedov_.gamma() << " energy "
-                     << energy_ << " rho0 " << rho0_ << "; alpha " << formatNumber(sedov_.alpha(), 10);
+        return str() << "sedov " << geometryName(sedov_.geometry()) << " gamma " << num(sedov_.gamma()) << " energy "
+                     << num(energy_) << " rho0 " << num(rho0_) << "; alpha " << num(sedov_.alpha());
     }
 
 private:
@@ -128,8 +130,8 @@ public:
         return ShockFront{noh_.shockRadius(t), noh_.densityAheadOfShock(t), t > 0 ? noh_.postShockDensity() : noh_.rho0()};
     }
     std::string describe() const override {
-        return str() << "noh " << geometryName(noh_.geometry()) << " gamma " << noh_.gamma() << " rho0 " << noh_.rho0()
-                     << " u0 " << noh_.u0();
+        return str() << "noh " << geometryName(noh_.geometry()) << " gamma " << num(noh_.gamma()) << " rho0 "
+                     << num(noh_.rho0()) << " u0 " << num(noh_.u0());
     }
 
 private:

@@ -29,7 +29,16 @@
 ///   j = 3. For j = 3 and gamma >= 7 the solution has a vacuum core (Kamm & Timmes' "vacuum" and
 ///   "singular" cases), which is rejected with an Error. gamma = 2 is the special singular case
 ///   omega3 = j(2 - gamma) = 0 of Kamm & Timmes (their eqs. 23-25, exponential form); it is used
-///   when |gamma - 2| < 1e-8.
+///   when |gamma - 2| < 1e-8. Just beside gamma = 2 the general exponents grow like 1/(2 - gamma)
+///   and the relative accuracy falls to about 1e-16/|2 - gamma| (1e-10 at gamma = 2 +- 1e-6).
+///
+///   Verification (tests/unit/postProcessing/testSedovExact.cpp): alpha against reference-data.md
+///   1.2 in all geometries for gamma 1.4 and 5/3; f, g, h against Kamm & Timmes tables 1-3; the
+///   residuals of the mass, momentum and entropy equations by finite differences (< 1e-7 of the
+///   terms); swept-mass conservation to 1e-9. Kamm & Timmes' table 4 planar value J2 = 0.175834
+///   (alpha 0.538548) is not reproduced: this solution gives J2 = 0.175912, alpha = 0.538743, as
+///   does ExactPack's double-precision solver (reference-data.md: 0.5387); J1 and the cylindrical
+///   and spherical values agree with the table.
 ///
 ///   At the centre rho -> 0 and p -> p2 h(0) > 0, so e = p/((gamma-1) rho) grows without bound;
 ///   at r = 0 exactly rho = 0, u = 0 and e = +inf. Outside the shock the gas is at rest at rho0,

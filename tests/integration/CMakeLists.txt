@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Integration tests drive the built utilities on temporary case directories outside the tree.
-set(eraEnvironment "ERA_BUILD_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};ERA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# One OpenMP thread per test: ctest runs two tests at once on the two cores, and oversubscribed
+# OpenMP barriers are slow. Tests of threading set their own thread counts.
+set(eraEnvironment "ERA_BUILD_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};ERA_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
 
 # Every tutorial with a validation/validate script: copied outside the repository, run with its
 # own Allrun, then validated (without the ParaView rendering, which ./Allrun does).

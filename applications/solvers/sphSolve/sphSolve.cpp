@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
     return era::runApplication("sphSolve", [&] {
         era::CommandLine args("sphSolve", "Solve the SPH equations of the packages a case declares, from its start "
                                           "time to its end time, writing time directories and VTK output.");
-        args.addTimeSelection();
+        args.addTimeSelection(false);  // -time T / -latestTime: the time to start from
         args.addFunctionObjectSwitch();
         args.parse(argc, argv);
         era::printHeader(std::cout, args);

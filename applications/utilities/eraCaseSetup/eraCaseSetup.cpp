@@ -18,6 +18,7 @@ namespace {
 
 template <int D>
 void setUp(const era::CaseLayout& layout, const era::Dictionary& setupDict, const era::Dictionary& controlDict) {
+    // controlDict is read here only for the write format; its other entries are sphSolve's.
     std::vector<era::BodySummary> bodies;
     era::ParticleStore<D> store = era::generateParticles<D>(setupDict, &bodies);
     const std::string geometry = D == 2 ? setupDict.getWordOrDefault("geometry", {"planar", "axisymmetric"}, "planar")
@@ -34,8 +35,13 @@ void setUp(const era::CaseLayout& layout, const era::Dictionary& setupDict, cons
     era::FieldWriteOptions options;
     const std::string format = controlDict.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii");
     options.format = format == "binary" ? era::WriteFormat::binary : era::WriteFormat::ascii;
-    options.precision = static_cast<int>(controlDict.getOrDefault<long long>("writePrecision", 6));
+    // The initial state is written exactly whatever writePrecision says (a restart-grade 0/).
+    options.precision = 17;
     options.location = "0";
+
+    // Every keyword must have been read before anything is written (-strict fails here).
+    controlDict.markAllUsed();
+    setupDict.reportUnused();
 
     era::AtomicDirectory dir(layout.timePath("0"));
     era::writeParticleFields(dir.path(), store, options, geometry);
@@ -58,7 +64,13 @@ int main(int argc, char** argv) {
                               "Fill the bodies of system/caseSetupDict with particle lattices and write the initial "
                               "fields to the time directory 0/.");
         args.addSwitch("force", "write 0/ even if the case already holds later time directories (results)");
+        args.addTimeSelection();
+        args.addFunctionObjectSwitch();
         args.parse(argc, argv);
+        for (const char* option : {"time", "latestTime", "noZero", "noFunctionObjects"})
+            if (args.found(option))
+                throw era::Error(std::string("-") + option + " is not meaningful for eraCaseSetup: it writes the initial "
+                                 "time 0/ from system/caseSetupDict and runs no function objects");
         era::printHeader(std::cout, args);
 
         const era::CaseLayout layout(args.caseDir());
@@ -80,9 +92,6 @@ int main(int argc, char** argv) {
             case 2: setUp<2>(layout, setupDict, controlDict); break;
             case 3: setUp<3>(layout, setupDict, controlDict); break;
         }
-        // controlDict is read here only for the write format; its other entries are sphSolve's.
-        controlDict.markAllUsed();
-        setupDict.reportUnused();
         std::cout << "\nEnd\n";
         return 0;
     });

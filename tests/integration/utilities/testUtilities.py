@@ -277,7 +277,74 @@ class RunControl(unittest.TestCase):
         run("sphPostProcess", "-func", "discAverage", "-time", "0.5:1", "-overwrite", case=case.root, check=0)
 
 
+class RunControlOptions(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.case = Case(self.tmp)
+        self.case.setup()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_time_option_restarts_from_a_chosen_time_and_purge_write_keeps_the_newest(self):
+        edit(self.case.controlDict, "endTime         1;", "endTime         0.5;")
+        run("sphSolve", case=self.case.root, check=0)
+        edit(self.case.controlDict, "endTime         0.5;", "endTime         1;")
+        edit(self.case.controlDict, "purgeWrite      0;", "purgeWrite      2;")
+        p = run("sphSolve", "-time", "0.2", case=self.case.root, check=0)
+        self.assertIn("starting from time 0.2", p.stdout)
+        # written by this run: 0.3 ... 1, of which the two newest are kept; earlier ones untouched
+        self.assertEqual(self.case.times(), ["0", "0.1", "0.2", "0.9", "1"])
+        p = run("sphSolve", "-time", "0.33", case=self.case.root)
+        show("sphSolve -time 0.33", p)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("-time 0.33 (command line)", p.stderr)
+
+    def test_stop_at_write_now_edited_into_a_running_case(self):
+        edit(self.case.controlDict, "endTime         1;", "endTime         1000;")
+        edit(self.case.controlDict, "deltaT          1e-3;", "deltaT          1e-4;")
+        edit(self.case.controlDict, "writeInterval   0.1;", "writeInterval   500;")
+        proc = subprocess.Popen([os.path.join(BIN, "sphSolve"), "-case", self.case.root], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        time.sleep(2)
+        edit(self.case.controlDict, "stopAt          endTime;", "stopAt          writeNow;")
+        future = time.time() + 5
+        os.utime(self.case.controlDict, (future, future))  # a later mtime even on coarse clocks
+        out, err = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 0, err)
+        self.assertIn("Re-read system/controlDict", out)
+        times = self.case.times()
+        self.assertEqual(len(times), 2)
+        self.assertTrue(os.path.isfile(os.path.join(self.case.root, times[-1], "uniform", "time")))
+
+
 class Hydrodynamics(unittest.TestCase):
+    def test_restart_is_exact_with_hydrodynamics_and_resorting(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            cases = {}
+            for name in ("whole", "parts"):
+                case = os.path.join(tmp, name)
+                shutil.copytree(os.path.join(SOURCE, "tutorials", "hydro", "sodShockTube1D"), case)
+                edit(os.path.join(case, "system", "controlDict"), "endTime         0.2;", "endTime         0.1;")
+                edit(os.path.join(case, "constant", "sphProperties"), "eta              1.3;",
+                     "eta              1.3;\n        resortInterval   7;")
+                run("eraCaseSetup", case=case, check=0)
+                cases[name] = case
+            run("sphSolve", case=cases["whole"], check=0)
+            control = os.path.join(cases["parts"], "system", "controlDict")
+            edit(control, "endTime         0.1;", "endTime         0.05;")
+            run("sphSolve", case=cases["parts"], check=0)
+            edit(control, "endTime         0.05;", "endTime         0.1;")
+            run("sphSolve", case=cases["parts"], check=0)
+            for body in ("left", "right"):
+                for field in ("x", "v", "rho", "e", "h", "p", "id"):
+                    a = read_bytes(os.path.join(cases["whole"], "0.1", "particles", body, field))
+                    b = read_bytes(os.path.join(cases["parts"], "0.1", "particles", body, field))
+                    self.assertEqual(a, b, f"{body}/{field} differs after a restart")
+        finally:
+            shutil.rmtree(tmp)
+
     def test_one_and_two_threads_give_the_same_result_bit_for_bit(self):
         tmp = tempfile.mkdtemp()
         try:

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <random>
 #include <set>
@@ -188,7 +189,7 @@ TYPED_TEST(NeighbourListTest, particlesExactlyOnCellFacesAndAtTheCutOff) {
         const Real cs = list.cellSize();
         const Real rc = TestFixture::support * h[0] + list.skin();
         const auto nCells = static_cast<int>(std::floor(1 / cs));
-        std::uniform_int_distribution<int> cell(1, nCells - 1);
+        std::uniform_int_distribution<int> cell(2, nCells - 1);
         std::vector<std::pair<Index, Index>> faceCrossing;
         for (Index i = 2; i + 1 < n / 2; i += 2) {
             for (int d = 0; d < D; ++d) x[i][d] = cell(rng) * cs;
@@ -196,7 +197,8 @@ TYPED_TEST(NeighbourListTest, particlesExactlyOnCellFacesAndAtTheCutOff) {
             const int d = static_cast<int>((i / 2) % D);
             const Real xi = x[i][d];
             Real p = xi - rc;
-            while (!((xi - p) * (xi - p) < rc * rc)) p = std::nextafter(p, xi);
+            const Real ulp = std::numeric_limits<Real>::epsilon() * xi;
+            while (!((xi - p) * (xi - p) < rc * rc)) p += ulp;
             x[i + 1] = x[i];
             x[i + 1][d] = p;
             faceCrossing.emplace_back(i, i + 1);

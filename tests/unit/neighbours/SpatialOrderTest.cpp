@@ -119,11 +119,12 @@ void expectSpatialOrderIsALocalPermutationOfEachRange(Real maxStepInSpacings) {
     for (auto [b, e] : {std::pair<Index, Index>{0, 1500}, {2000, 3800}}) {
         const Real before = meanStep<D>(x, identity, b, e);
         const Real after = meanStep<D>(x, perm, b, e);
+        const Real rangeSpacing = std::pow(1.0 / static_cast<Real>(e - b), 1.0 / D);  // of this range
         std::printf("[ spatialOrder %dD ] range [%ld, %ld): mean distance between consecutive particles "
-                    "%.4f -> %.4f (spacing %.4f)\n",
-                    D, static_cast<long>(b), static_cast<long>(e), before, after, spacing);
+                    "%.4f -> %.4f (mean spacing %.4f)\n",
+                    D, static_cast<long>(b), static_cast<long>(e), before, after, rangeSpacing);
         EXPECT_GT(before, 0.3);  // random order: a fair fraction of the box
-        EXPECT_LT(after, maxStepInSpacings * spacing);
+        EXPECT_LT(after, maxStepInSpacings * rangeSpacing);
     }
     // A particle set of one or no particle, and the error cases.
     EXPECT_EQ(NeighbourList<D>::spatialOrder(x, {}, spacing), identity);
@@ -133,13 +134,13 @@ void expectSpatialOrderIsALocalPermutationOfEachRange(Real maxStepInSpacings) {
 }
 
 TEST(SpatialOrder, mapsEachRangeOntoItselfAndMakesConsecutiveParticlesClose1D) {
-    expectSpatialOrderIsALocalPermutationOfEachRange<1>(2.5);
+    expectSpatialOrderIsALocalPermutationOfEachRange<1>(1.5);
 }
 TEST(SpatialOrder, mapsEachRangeOntoItselfAndMakesConsecutiveParticlesClose2D) {
-    expectSpatialOrderIsALocalPermutationOfEachRange<2>(2.5);
+    expectSpatialOrderIsALocalPermutationOfEachRange<2>(1.5);
 }
 TEST(SpatialOrder, mapsEachRangeOntoItselfAndMakesConsecutiveParticlesClose3D) {
-    expectSpatialOrderIsALocalPermutationOfEachRange<3>(2.5);
+    expectSpatialOrderIsALocalPermutationOfEachRange<3>(1.5);
 }
 
 TEST(SpatialOrder, widelySpreadRangeStillSortsWithCoarserCells) {

@@ -129,7 +129,8 @@ TEST(SedovExact, PostShockStateIsStrongShockRankineHugoniot) {
             EXPECT_EQ(out.e, 0.0);
         }
     // gamma 1.4: rho2 = 6 rho0; gamma 5/3: 4 rho0 (reference-data.md 1.2).
-    EXPECT_NEAR(SedovExact(3, 1.4).rho(1 - 1e-14, 1, 0.851072, 1), 6.0, 1e-9);
+    const SedovExact sph(3, 1.4);
+    EXPECT_NEAR(sph.rho(sph.shockRadius(0.851072, 1, 1) * (1 - 1e-14), 1, 0.851072, 1), 6.0, 1e-9);
     EXPECT_NEAR(SedovExact(2, 5.0 / 3.0).postShockDensity(2), 8.0, 1e-14);
 }
 
@@ -215,14 +216,14 @@ TEST(SedovExact, ProfilesSolveTheEulerEquations) {
                 const double flux_r = (rp.rho * rp.u - rm.rho * rm.u) / (2 * h);
                 const double mass = rho_t + flux_r + (j - 1) * c.rho * c.u / r;
                 const double massScale = std::abs(rho_t) + std::abs(flux_r) + std::abs((j - 1) * c.rho * c.u / r);
-                EXPECT_LT(std::abs(mass), 1e-6 * massScale) << "mass j " << j << " gamma " << gamma << " l " << lambda;
+                EXPECT_LT(std::abs(mass), 1e-7 * massScale) << "mass j " << j << " gamma " << gamma << " l " << lambda;
                 const double u_t = (tp.u - tm.u) / (2 * k), u_r = (rp.u - rm.u) / (2 * h), p_r = (rp.p - rm.p) / (2 * h);
                 const double mom = u_t + c.u * u_r + p_r / c.rho;
                 const double momScale = std::abs(u_t) + std::abs(c.u * u_r) + std::abs(p_r / c.rho);
-                EXPECT_LT(std::abs(mom), 1e-6 * momScale) << "momentum j " << j << " gamma " << gamma << " l " << lambda;
+                EXPECT_LT(std::abs(mom), 1e-7 * momScale) << "momentum j " << j << " gamma " << gamma << " l " << lambda;
                 auto ent = [&](const ExactState& x) { return std::log(x.p) - gamma * std::log(x.rho); };
                 const double s_t = (ent(tp) - ent(tm)) / (2 * k), s_r = (ent(rp) - ent(rm)) / (2 * h);
-                EXPECT_LT(std::abs(s_t + c.u * s_r), 1e-6 * (std::abs(s_t) + std::abs(c.u * s_r)))
+                EXPECT_LT(std::abs(s_t + c.u * s_r), 1e-7 * (std::abs(s_t) + std::abs(c.u * s_r)))
                     << "entropy j " << j << " gamma " << gamma << " l " << lambda;
             }
         }

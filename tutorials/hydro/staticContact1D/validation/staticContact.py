@@ -21,12 +21,25 @@ case = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
 policies = ["summation", "continuity", "generalised", "ownMassSummation"]
 forms = ["standard", "interface"]
 ratios = [10, 100]
-# blips measured at t = 0.05 (README.md), with margins: exceeding one means a regression
-THRESHOLDS = {
-    ("continuity", "interface", 100): 1e-3,    # measured 0.0000
-    ("generalised", "interface", 100): 0.005,  # measured 0.0035
-    ("ownMassSummation", "interface", 100): 0.005,  # measured 0.0035
-    ("generalised", "interface", 10): 0.005,   # measured 0.0035
+# (blip, noise) measured at t = 0.05 (README.md table); a result more than 20 % (or 1e-3) above
+# its measurement is a regression, whichever way the policy behaves
+MEASURED = {
+    ("summation", "standard", 10): (0.2824, 0.1075),
+    ("continuity", "standard", 10): (0.4303, 0.1763),
+    ("generalised", "standard", 10): (0.3961, 0.1660),
+    ("ownMassSummation", "standard", 10): (0.4185, 0.1649),
+    ("summation", "interface", 10): (1.4642, 0.0662),
+    ("continuity", "interface", 10): (0.0, 0.0),
+    ("generalised", "interface", 10): (0.0035, 0.0),
+    ("ownMassSummation", "interface", 10): (0.0035, 0.0),
+    ("summation", "standard", 100): (0.4752, 0.0132),
+    ("continuity", "standard", 100): (0.9726, 0.0193),
+    ("generalised", "standard", 100): (0.9640, 0.0189),
+    ("ownMassSummation", "standard", 100): (0.9759, 0.0194),
+    ("summation", "interface", 100): (9.6911, 0.0188),
+    ("continuity", "interface", 100): (0.0, 0.0),
+    ("generalised", "interface", 100): (0.0035, 0.0),
+    ("ownMassSummation", "interface", 100): (0.0035, 0.0),
 }
 
 
@@ -93,9 +106,12 @@ best = min(results[(policy, form, 100)][0] for policy in policies for form in fo
 print(f"best blip at ratio 100: {best:.4f} (target < 0.05)")
 if best >= 0.05:
     failed = True
-for key, limit in THRESHOLDS.items():
-    if results[key][0] > limit:
-        print(f"FAIL {key}: blip {results[key][0]:.4f} > measured threshold {limit}")
-        failed = True
+for key, (blip0, noise0) in MEASURED.items():
+    blip, noise = results[key]
+    for name, value, measured in (("blip", blip, blip0), ("noise", noise, noise0)):
+        limit = 1.2 * measured + 1e-3
+        if value > limit:
+            print(f"FAIL {key}: {name} {value:.4f} > {limit:.4f} (measured {measured})")
+            failed = True
 shutil.rmtree(runs, ignore_errors=True)
 sys.exit(1 if failed else 0)
