@@ -29,6 +29,14 @@ struct SourceLocation {
     std::string entryPath;  ///< dictionary entry path, e.g. system/controlDict/endTime
 
     std::string describe() const;  ///< the "entry: ... / file: ... at line N." lines
+
+    /// A location in a file only (no entry path).
+    static SourceLocation inFile(const std::string& file, int line = 0) {
+        SourceLocation where;
+        where.file = file;
+        where.line = line;
+        return where;
+    }
 };
 
 class Error : public std::runtime_error {

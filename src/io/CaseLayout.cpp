@@ -14,13 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Location of a file (and line) in an Error.
-SourceLocation fileLocation(const std::string& file, int line = 0) {
-    SourceLocation where;
-    where.file = file;
-    where.line = line;
-    return where;
-}
 
 }  // namespace
 
@@ -35,7 +28,7 @@ CaseLayout::CaseLayout(const fs::path& caseDir, bool requireControlDict) {
         root_ = root_.parent_path();
     if (requireControlDict && !fs::is_regular_file(root_ / "system" / "controlDict", ec))
         throw Error(str() << "cannot find system/controlDict in case directory \"" << root_.string() << '"',
-                    fileLocation((root_ / "system" / "controlDict").string()));
+                    SourceLocation::inFile((root_ / "system" / "controlDict").string()));
 }
 
 std::string CaseLayout::name() const { return root_.filename().string(); }

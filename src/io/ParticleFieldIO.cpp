@@ -24,13 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Location of a file (and line) in an Error.
-SourceLocation fileLocation(const std::string& file, int line = 0) {
-    SourceLocation where;
-    where.file = file;
-    where.line = line;
-    return where;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Field types on disk
@@ -254,7 +247,7 @@ void writeFieldFile(const fs::path& file, const ParticleStore<D>& store, const F
                         throw Error(str() << "label field '" << info.name << "' of set '" << set.name << "': value "
                                           << v << " of particle " << i
                                           << " does not fit in the 32-bit labels of binary files (write ascii)",
-                                    fileLocation(file.string()));
+                                    SourceLocation::inFile(file.string()));
                     appendRaw<std::int32_t>(out, static_cast<std::int32_t>(v));
                 } else {
                     appendInteger(out, v);
@@ -284,24 +277,24 @@ void readWholeFile(const fs::path& file, std::string& text) {
     text.clear();
     if (file.extension() == ".gz") {
         gzFile gz = gzopen(file.c_str(), "rb");
-        if (!gz) throw Error(str() << "cannot open field file \"" << file.string() << '"', fileLocation(file.string()));
+        if (!gz) throw Error(str() << "cannot open field file \"" << file.string() << '"', SourceLocation::inFile(file.string()));
         char buf[1 << 16];
         int got = 0;
         while ((got = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(got));
         const bool failed = got < 0;
         gzclose(gz);
         if (failed)
-            throw Error(str() << "cannot decompress field file \"" << file.string() << '"', fileLocation(file.string()));
+            throw Error(str() << "cannot decompress field file \"" << file.string() << '"', SourceLocation::inFile(file.string()));
         return;
     }
     std::ifstream is(file, std::ios::binary);
-    if (!is) throw Error(str() << "cannot open field file \"" << file.string() << '"', fileLocation(file.string()));
+    if (!is) throw Error(str() << "cannot open field file \"" << file.string() << '"', SourceLocation::inFile(file.string()));
     is.seekg(0, std::ios::end);
     const auto size = is.tellg();
     is.seekg(0, std::ios::beg);
     text.resize(static_cast<std::size_t>(size));
     is.read(text.data(), size);
-    if (!is) throw Error(str() << "cannot read field file \"" << file.string() << '"', fileLocation(file.string()));
+    if (!is) throw Error(str() << "cannot read field file \"" << file.string() << '"', SourceLocation::inFile(file.string()));
 }
 
 /// Puts values into the set's range of a store field, checking that padding components are zero.
@@ -384,14 +377,14 @@ void readFieldFile(const fs::path& file, ParticleStore<D>& store, const FieldInf
         readWholeFile(file, text);
     } else {
         is.open(file, std::ios::binary);
-        if (!is) throw Error(str() << "cannot open field file \"" << name << '"', fileLocation(name));
+        if (!is) throw Error(str() << "cannot open field file \"" << name << '"', SourceLocation::inFile(name));
         is.seekg(0, std::ios::end);
         fileSize = static_cast<std::size_t>(is.tellg());
         is.seekg(0, std::ios::beg);
         const std::size_t first = std::min(fileSize, headChunk);
         text.resize(first);
         is.read(text.data(), static_cast<std::streamsize>(first));
-        if (!is) throw Error(str() << "cannot read field file \"" << name << '"', fileLocation(name));
+        if (!is) throw Error(str() << "cannot read field file \"" << name << '"', SourceLocation::inFile(name));
         whole = first == fileSize;
     }
 
@@ -502,7 +495,7 @@ SetsFile readSetsFile(const fs::path& timeDir) {
     if (!fs::is_regular_file(out.file, ec))
         throw Error(str() << "cannot find \"" << out.file.string() << "\": \"" << timeDir.string()
                           << "\" holds no particles",
-                    fileLocation(out.file.string()));
+                    SourceLocation::inFile(out.file.string()));
     out.dict = Dictionary::readFile(out.file);
     const Dictionary& d = out.dict;
     ParticleSetsInfo& info = out.info;
@@ -675,7 +668,7 @@ void readParticleFields(const fs::path& timeDir, ParticleStore<D>& store, const 
                 if (mayBeMissing) continue;
                 throw Error(str() << "cannot find field file \"" << file.string() << "\" (field '" << f.name
                                   << "' of set '" << set.name << "')",
-                            fileLocation(file.string()));
+                            SourceLocation::inFile(file.string()));
             }
             readFieldFile(found, store, f, set, text, raw);
         }

@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Location of a file (and line) in an Error.
-SourceLocation fileLocation(const std::string& file, int line = 0) {
-    SourceLocation where;
-    where.file = file;
-    where.line = line;
-    return where;
-}
 
 bool sameTime(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
 
@@ -126,21 +119,21 @@ PvdCollection::PvdCollection(const fs::path& file) : file_(file) {
     const std::size_t root = text.find("<VTKFile");
     if (root == std::string::npos)
         throw Error(str() << "\"" << where << "\" is not a VTK Collection (.pvd) file: no <VTKFile> element",
-                    fileLocation(where));
+                    SourceLocation::inFile(where));
     const std::size_t rootEnd = text.find('>', root);
     if (rootEnd == std::string::npos)
         throw Error(str() << "\"" << where << "\" is not a VTK Collection (.pvd) file: unterminated <VTKFile>",
-                    fileLocation(where, lineOf(text, root)));
+                    SourceLocation::inFile(where, lineOf(text, root)));
     std::map<std::string, std::string> rootAttributes;
     try {
         rootAttributes = parseAttributes(text.substr(root + 8, rootEnd - root - 8));
     } catch (const Error& e) {
-        throw Error(str() << "\"" << where << "\": " << e.message(), fileLocation(where, lineOf(text, root)));
+        throw Error(str() << "\"" << where << "\": " << e.message(), SourceLocation::inFile(where, lineOf(text, root)));
     }
     if (rootAttributes["type"] != "Collection")
         throw Error(str() << "\"" << where << "\" is not a VTK Collection (.pvd) file: VTKFile type is \""
                           << rootAttributes["type"] << "\", expected \"Collection\"",
-                    fileLocation(where, lineOf(text, root)));
+                    SourceLocation::inFile(where, lineOf(text, root)));
 
     for (std::size_t pos = text.find("<DataSet", rootEnd); pos != std::string::npos;
          pos = text.find("<DataSet", pos + 1)) {
@@ -148,12 +141,12 @@ PvdCollection::PvdCollection(const fs::path& file) : file_(file) {
         const std::size_t end = text.find('>', pos);
         if (end == std::string::npos)
             throw Error(str() << "unterminated <DataSet> element in VTK collection \"" << where << '"',
-                        fileLocation(where, line));
+                        SourceLocation::inFile(where, line));
         std::map<std::string, std::string> a;
         try {
             a = parseAttributes(text.substr(pos + 8, end - pos - 8));
         } catch (const Error& e) {
-            throw Error(str() << e.message() << " in VTK collection \"" << where << '"', fileLocation(where, line));
+            throw Error(str() << e.message() << " in VTK collection \"" << where << '"', SourceLocation::inFile(where, line));
         }
         DataSet d;
         const std::string& ts = a["timestep"];
@@ -163,10 +156,10 @@ PvdCollection::PvdCollection(const fs::path& file) : file_(file) {
         if (ts.empty() || r.ec != std::errc() || r.ptr != ts.data() + ts.size())
             throw Error(str() << "<DataSet> without a valid timestep (\"" << ts << "\") in VTK collection \""
                               << where << '"',
-                        fileLocation(where, line));
+                        SourceLocation::inFile(where, line));
         if (a.count("file") == 0 || a["file"].empty())
             throw Error(str() << "<DataSet> without a file attribute in VTK collection \"" << where << '"',
-                        fileLocation(where, line));
+                        SourceLocation::inFile(where, line));
         d.file = a["file"];
         d.name = a["name"];
         if (d.name.empty()) d.name = a.count("part") ? "part" + a["part"] : "part0";

@@ -17,9 +17,9 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
         throw Error(str() << "CellGrid: cell size " << minCellSize << " must be positive and finite");
 
     order_.resize(n);
-    xs_.resize(n);
     keys_.resize(n);
     occupied_ = 0;
+    cellBegin_.assign(1, 0);
     cellStart_.clear();
     table_.clear();
     if (n == 0) {
@@ -35,7 +35,7 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
     Vector lo = Vector::Constant(std::numeric_limits<Real>::infinity());
     Vector hi = -lo;
     Index bad = -1;
-#pragma omp parallel
+#pragma omp parallel if (n >= parallelMinimum)
     {
         Vector tlo = lo, thi = hi;
         Index tbad = -1;
@@ -94,7 +94,7 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
     hashed_ = static_cast<Real>(nCells) > maxCellsPerParticle * static_cast<Real>(n);
 
     // Linear cell keys, then a stable sort of the particles by key.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
     for (Index i = 0; i < n; ++i) {
         const Cell c = cellOf(x[i]);
         std::uint64_t key = 0, stride = 1;
@@ -107,15 +107,39 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
     }
     radixSortPairs(keys_, order_, bitWidth(nCells - 1), keyScratch_, orderScratch_);
 
-#pragma omp parallel for schedule(static)
-    for (Index k = 0; k < n; ++k) xs_[k] = x[order_[k]];
+    const std::uint64_t* keys = keys_.data();
+
+    // Runs of equal keys = occupied cells: count per thread block, prefix, fill (parallel).
+    {
+        std::vector<Index> blockCount;
+#pragma omp parallel if (n >= parallelMinimum)
+        {
+            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+            blockCount.assign(static_cast<std::size_t>(nt) + 1, 0);
+            const Index lo = n * t / nt, hi = n * (t + 1) / nt;
+            Index count = 0;
+            for (Index k = lo; k < hi; ++k) count += (k == 0 || keys[k] != keys[k - 1]);
+            blockCount[t + 1] = count;
+#pragma omp barrier
+#pragma omp single
+            {
+                for (int s = 0; s < nt; ++s) blockCount[s + 1] += blockCount[s];
+                cellBegin_.resize(static_cast<std::size_t>(blockCount[nt]) + 1);
+                cellBegin_.back() = n;
+            }
+            Index at = blockCount[t];
+            for (Index k = lo; k < hi; ++k)
+                if (k == 0 || keys[k] != keys[k - 1]) cellBegin_[at++] = k;
+        }
+        occupied_ = static_cast<Index>(cellBegin_.size()) - 1;
+    }
 
     if (!hashed_) {
         // cellStart[c] = first sorted position with key >= c, for c = 0 .. nCells.
         cellStart_.resize(nCells + 1);
-        const std::uint64_t* keys = keys_.data();
         Index* start = cellStart_.data();
-#pragma omp parallel
+#pragma omp parallel if (n >= parallelMinimum)
         {
 #pragma omp for schedule(static) nowait
             for (Index k = 0; k < n; ++k) {
@@ -125,34 +149,25 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
 #pragma omp for schedule(static)
             for (std::uint64_t c = keys[n - 1] + 1; c <= nCells; ++c) start[c] = n;
         }
-        Index occupied = 0;
-#pragma omp parallel for schedule(static) reduction(+ : occupied)
-        for (Index k = 0; k < n; ++k) occupied += (k == 0 || keys[k] != keys[k - 1]);
-        occupied_ = occupied;
     } else {
-        // Occupied cells only: runs of equal keys, into a table at most half full.
-        Index occupied = 0;
-        for (Index k = 0; k < n; ++k) occupied += (k == 0 || keys_[k] != keys_[k - 1]);
-        occupied_ = occupied;
+        // Occupied cells only, in a table at most half full.
         std::uint64_t capacity = 16;
-        while (capacity < 2 * static_cast<std::uint64_t>(occupied)) capacity <<= 1;
+        while (capacity < 2 * static_cast<std::uint64_t>(occupied_)) capacity <<= 1;
         table_.assign(capacity, Slot{});
         mask_ = capacity - 1;
-        for (Index k = 0; k < n;) {
-            Index e = k + 1;
-            while (e < n && keys_[e] == keys_[k]) ++e;
-            std::uint64_t s = mix(keys_[k]) & mask_;
+        for (Index c = 0; c < occupied_; ++c) {
+            const std::uint64_t key = keys[cellBegin_[c]];
+            std::uint64_t s = mix(key) & mask_;
             while (table_[s].key != emptyKey) s = (s + 1) & mask_;
-            table_[s] = Slot{keys_[k], k, e};
-            k = e;
+            table_[s] = Slot{key, cellBegin_[c], cellBegin_[c + 1]};
         }
     }
 }
 
 template <int D>
 std::size_t CellGrid<D>::bytes() const {
-    return order_.capacity() * sizeof(Index) + xs_.capacity() * sizeof(Vector) +
-           cellStart_.capacity() * sizeof(Index) + table_.capacity() * sizeof(Slot) +
+    return order_.capacity() * sizeof(Index) +
+           (cellStart_.capacity() + cellBegin_.capacity()) * sizeof(Index) + table_.capacity() * sizeof(Slot) +
            (keys_.capacity() + keyScratch_.capacity()) * sizeof(std::uint64_t) +
            orderScratch_.capacity() * sizeof(Index);
 }

@@ -19,7 +19,7 @@
 ///   CellGrid<2> grid;
 ///   grid.build(x, rc, 8.0);
 ///   grid.forEachAdjacentRange(grid.cellOf(x[i]), [&](Index b, Index e) {
-///       for (Index k = b; k < e; ++k) use(grid.order()[k], grid.sortedX()[k]);
+///       for (Index k = b; k < e; ++k) use(grid.order()[k]);   // sorted position k
 ///   });
 ///
 /// References
@@ -34,6 +34,10 @@
 #include <vector>
 
 namespace era {
+
+/// Loops over fewer items than this run serially: a parallel region costs more than it saves,
+/// the more so on a loaded machine.
+inline constexpr Index parallelMinimum = 8192;
 
 template <int D>
 class CellGrid {
@@ -52,8 +56,9 @@ public:
 
     /// Particle indices in cell order (stable: increasing index within a cell).
     const std::vector<Index>& order() const { return order_; }
-    /// Positions in cell order: sortedX()[k] = x[order()[k]].
-    const std::vector<Vector>& sortedX() const { return xs_; }
+    /// The occupied cells as runs of the sorted particles: cell c holds sorted positions
+    /// [cellBegins()[c], cellBegins()[c+1]); occupiedCells() + 1 entries.
+    const std::vector<Index>& cellBegins() const { return cellBegin_; }
 
     /// Cell holding a point (clamped into the grid); the same arithmetic as used for binning.
     Cell cellOf(const Vector& p) const {
@@ -103,7 +108,7 @@ private:
     Index occupied_ = 0;
 
     std::vector<Index> order_;
-    std::vector<Vector> xs_;
+    std::vector<Index> cellBegin_;  ///< occupied cells: first sorted position, then n
     std::vector<Index> cellStart_;  ///< dense: nCells + 1 entries
     std::vector<Slot> table_;       ///< hashed: power-of-two open-addressing table
     std::uint64_t mask_ = 0;

@@ -8,11 +8,100 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include <omp.h>
 
 namespace era {
+
+namespace {
+
+/// The neighbour search proper, cell by cell. The particles of one cell share their candidates
+/// (the 3^D adjacent cells): they are gathered once into a per-thread buffer and sorted by index
+/// once, then each particle of the cell keeps the candidates that pass the distance test (one
+/// branch-free pass), so its list comes out in increasing j order with no per-particle sort.
+/// Cells are handed out dynamically (clustered particles make uneven work). Each thread appends
+/// its lists to its own buffer (entries of type J: 32-bit when the indices fit) and notes where
+/// each list starts; then the counts are summed into the CSR offsets and every list is copied
+/// into place, in parallel over i. Threads meet at two barriers only (no ordered hand-over),
+/// which matters when the cores are shared.
+template <int D, class J>
+void findNeighbours(const CellGrid<D>& grid, const std::vector<NeighbourCandidate<D>>& sorted, Real skin,
+                    Index nOwned, std::vector<Index>& offsets, std::vector<Index>& neighbours,
+                    std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart) {
+    using Vector = typename Dim<D>::Vector;
+    using Candidate = NeighbourCandidate<D>;
+    constexpr int threadShift = 48;  // listStart = thread << 48 | start in that thread's buffer
+    const Index nCells = grid.occupiedCells();
+    const Index* cellBegin = grid.cellBegins().data();
+    const Candidate* all = sorted.data();
+    listStart.resize(static_cast<std::size_t>(nOwned));
+
+#pragma omp parallel if (static_cast<Index>(sorted.size()) >= parallelMinimum && nOwned > 0)
+    {
+#pragma omp single
+        {
+            if (buffers.size() < static_cast<std::size_t>(omp_get_num_threads()))
+                buffers.resize(static_cast<std::size_t>(omp_get_num_threads()));
+        }
+        const int t = omp_get_thread_num();
+        ScratchBuffer<J>& buffer = buffers[t];
+        buffer.clear();
+        ScratchBuffer<Candidate> near;  // the candidates of the current cell, by index
+#pragma omp for schedule(dynamic, 16)
+        for (Index c = 0; c < nCells; ++c) {
+            const Index kb0 = cellBegin[c], ke0 = cellBegin[c + 1];
+            bool owned = false;
+            for (Index k = kb0; k < ke0; ++k) owned = owned || all[k].j < nOwned;
+            if (!owned) continue;  // ghosts only: no lists here
+
+            near.clear();
+            grid.forEachAdjacentRange(grid.cellOf(all[kb0].x), [&](Index kb, Index ke) {
+                const std::size_t at = near.size();
+                near.resize(at + static_cast<std::size_t>(ke - kb));
+                std::copy(all + kb, all + ke, near.data() + at);
+            });
+            const Candidate* cand = near.data();
+            const std::size_t m = near.size();
+            std::sort(near.data(), near.data() + m, [](const Candidate& a, const Candidate& b) { return a.j < b.j; });
+
+            for (Index k = kb0; k < ke0; ++k) {
+                const Index i = all[k].j;
+                if (i >= nOwned) continue;
+                const Vector xi = all[k].x;
+                const Real shi = all[k].sh;
+                const std::size_t start = buffer.size();
+                buffer.resize(start + m);
+                J* out = buffer.data() + start;
+                std::size_t count = 0;
+                for (std::size_t q = 0; q < m; ++q) {
+                    // Branch-free: always store the candidate, keep it if it passes.
+                    const Real rc = std::max(shi, cand[q].sh) + skin;
+                    const Real r2 = (cand[q].x - xi).squaredNorm();
+                    out[count] = static_cast<J>(cand[q].j);
+                    count += static_cast<std::size_t>((r2 < rc * rc) & (cand[q].j != i));
+                }
+                buffer.resize(start + count);
+                offsets[i + 1] = static_cast<Index>(count);
+                listStart[i] = (static_cast<std::uint64_t>(t) << threadShift) | start;
+            }
+        }  // implicit barrier
+#pragma omp single
+        {
+            for (Index i = 0; i < nOwned; ++i) offsets[i + 1] += offsets[i];
+            neighbours.resize(static_cast<std::size_t>(offsets[nOwned]));
+        }  // implicit barrier
+#pragma omp for schedule(static)
+        for (Index i = 0; i < nOwned; ++i) {
+            const std::uint64_t where = listStart[i];
+            const J* from = buffers[where >> threadShift].data() + (where & ((std::uint64_t(1) << threadShift) - 1));
+            std::copy(from, from + (offsets[i + 1] - offsets[i]), neighbours.begin() + offsets[i]);
+        }
+    }
+}
+
+}  // namespace
 
 template <int D>
 NeighbourList<D>::NeighbourList(Settings s) : settings_(s) {
@@ -34,7 +123,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
 
     Real hMax = 0;
     Index bad = n;
-#pragma omp parallel for schedule(static) reduction(max : hMax) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(max : hMax) reduction(min : bad) if (n >= parallelMinimum)
     for (Index i = 0; i < n; ++i) {
         if (h[i] > 0 && std::isfinite(h[i]))
             hMax = std::max(hMax, h[i]);
@@ -50,58 +139,21 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
     support_ = support;
     skin_ = settings_.skinFraction * support * hMax;
     offsets_.assign(static_cast<std::size_t>(nOwned) + 1, 0);
-    neighbours_.clear();
+    if (n == 0) neighbours_.clear();
     if (n > 0) {
         grid_.build(x, support * hMax + skin_, settings_.maxCellsPerParticle);
 
+        // Positions, support * h and index in grid order: one stream of candidates.
         const Index* order = grid_.order().data();
-        shSorted_.resize(n);
-        Real* sh = shSorted_.data();
-#pragma omp parallel for schedule(static)
-        for (Index k = 0; k < n; ++k) sh[k] = support * h[order[k]];
+        sorted_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+        for (Index k = 0; k < n; ++k) sorted_[k] = {x[order[k]], support * h[order[k]], order[k]};
 
-        const Vector* xs = grid_.sortedX().data();
-        const Real skin = skin_;
-        constexpr Index block = 256;
-        const Index nBlocks = (nOwned + block - 1) / block;
-#pragma omp parallel
-        {
-            std::vector<Index> local(block * 64);  // one block's lists, back to back
-            std::vector<Index> count(block);
-            // Blocks are handed out dynamically (clustered particles are uneven work) and appended
-            // in block order, so the CSR array is built in one pass.
-#pragma omp for ordered schedule(dynamic, 1)
-            for (Index b = 0; b < nBlocks; ++b) {
-                const Index i0 = b * block;
-                const Index i1 = std::min(nOwned, i0 + block);
-                Index used = 0;
-                for (Index i = i0; i < i1; ++i) {
-                    const Vector xi = x[i];
-                    const Real shi = support * h[i];
-                    const Index start = used;
-                    grid_.forEachAdjacentRange(grid_.cellOf(xi), [&](Index kb, Index ke) {
-                        if (used + (ke - kb) > static_cast<Index>(local.size()))
-                            local.resize(std::max<std::size_t>(2 * local.size(), used + (ke - kb)));
-                        Index* out = local.data();
-                        for (Index k = kb; k < ke; ++k) {
-                            // Branch-free: always store the candidate, keep it if it passes.
-                            const Real rc = std::max(shi, sh[k]) + skin;
-                            const Real r2 = (xs[k] - xi).squaredNorm();
-                            const Index j = order[k];
-                            out[used] = j;
-                            used += static_cast<Index>((r2 < rc * rc) & (j != i));
-                        }
-                    });
-                    std::sort(local.begin() + start, local.begin() + used);
-                    count[i - i0] = used - start;
-                }
-#pragma omp ordered
-                {
-                    neighbours_.insert(neighbours_.end(), local.begin(), local.begin() + used);
-                    for (Index i = i0; i < i1; ++i) offsets_[i + 1] = offsets_[i] + count[i - i0];
-                }
-            }
-        }
+        if (static_cast<std::uint64_t>(n) <= std::numeric_limits<std::uint32_t>::max())
+            findNeighbours<D, std::uint32_t>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch32_,
+                                             listStart_);
+        else
+            findNeighbours<D, Index>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch64_, listStart_);
     }
     x0_.assign(x.begin(), x.end());
     h0_.assign(h.begin(), h.end());
@@ -115,7 +167,7 @@ bool NeighbourList<D>::needsRebuild(const std::vector<Vector>& x, const std::vec
     const Index n = static_cast<Index>(x.size());
     Real d2Max = 0, dhMax = 0;
     bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max : d2Max, dhMax) reduction(|| : bad)
+#pragma omp parallel for schedule(static) reduction(max : d2Max, dhMax) reduction(|| : bad) if (n >= parallelMinimum)
     for (Index i = 0; i < n; ++i) {
         const Real d2 = (x[i] - x0_[i]).squaredNorm();
         const Real dh = h[i] - h0_[i];
@@ -127,6 +179,22 @@ bool NeighbourList<D>::needsRebuild(const std::vector<Vector>& x, const std::vec
 }
 
 template <int D>
+std::size_t NeighbourList<D>::scratchBytes() const {
+    std::size_t bytes = sorted_.capacity() * sizeof(NeighbourCandidate<D>) + listStart_.capacity() * sizeof(std::uint64_t);
+    for (const auto& b : scratch32_) bytes += b.capacity() * sizeof(std::uint32_t);
+    for (const auto& b : scratch64_) bytes += b.capacity() * sizeof(Index);
+    return bytes;
+}
+
+template <int D>
+void NeighbourList<D>::releaseScratch() {
+    sorted_ = {};
+    listStart_ = {};
+    scratch32_.clear();
+    scratch64_.clear();
+}
+
+template <int D>
 double NeighbourList<D>::meanNeighbours() const {
     return nOwned_ > 0 ? static_cast<double>(neighbours_.size()) / static_cast<double>(nOwned_) : 0.0;
 }
@@ -134,7 +202,7 @@ double NeighbourList<D>::meanNeighbours() const {
 template <int D>
 std::size_t NeighbourList<D>::bytes() const {
     return (offsets_.capacity() + neighbours_.capacity()) * sizeof(Index) + x0_.capacity() * sizeof(Vector) +
-           (h0_.capacity() + shSorted_.capacity()) * sizeof(Real) + grid_.bytes();
+           h0_.capacity() * sizeof(Real) + grid_.bytes() + scratchBytes();
 }
 
 template <int D>
@@ -182,7 +250,7 @@ std::vector<Index> NeighbourList<D>::spatialOrder(const std::vector<Vector>& x,
 
         keys.resize(m);
         values.resize(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m >= parallelMinimum)
         for (Index k = 0; k < m; ++k) {
             typename HilbertCurve<D>::Cell c;
             for (int d = 0; d < D; ++d)

@@ -34,12 +34,22 @@
 
 #include "core/Types.hpp"
 #include "neighbours/CellGrid.hpp"
+#include "neighbours/ScratchBuffer.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
 namespace era {
+
+/// A particle as the neighbour search reads it, in grid order: one cache stream.
+template <int D>
+struct NeighbourCandidate {
+    typename Dim<D>::Vector x;
+    Real sh;  ///< support * h
+    Index j;  ///< particle index
+};
 
 template <int D>
 class NeighbourList {
@@ -71,7 +81,11 @@ public:
     Index nParticles() const { return static_cast<Index>(h0_.size()); }  ///< owned + ghosts at build
     double meanNeighbours() const;
     std::size_t builds() const { return builds_; }  ///< number of builds so far
-    std::size_t bytes() const;                      ///< memory held (lists, grid, saved state)
+    std::size_t bytes() const;                      ///< memory held (lists, grid, saved state, scratch)
+    /// Of bytes(): the search scratch kept for the next build (~4 bytes a pair + ~48 a particle).
+    std::size_t scratchBytes() const;
+    /// Free the search scratch (the next build allocates it again, at the cost of page faults).
+    void releaseScratch();
 
     const Settings& settings() const { return settings_; }
     Real skin() const { return skin_; }             ///< of the last build
@@ -97,8 +111,12 @@ private:
     std::vector<Index> neighbours_;
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
-    std::vector<Real> shSorted_;  ///< support * h in grid order (scratch)
+    // Search scratch, kept between builds (freed by releaseScratch).
+    std::vector<NeighbourCandidate<D>> sorted_;            ///< particles in grid order
+    std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
     CellGrid<D> grid_;
+    std::vector<ScratchBuffer<std::uint32_t>> scratch32_;  ///< per thread, when indices fit 32 bits
+    std::vector<ScratchBuffer<Index>> scratch64_;          ///< per thread, otherwise
 };
 
 extern template class NeighbourList<1>;
@@ -118,7 +136,7 @@ inline void forEachNeighbour(const NeighbourList<D>& list, Body&& body) {
     const Index n = list.nOwned();
     const Index* offsets = list.offsets().data();
     const Index* neighbours = list.neighbours().data();
-#pragma omp parallel for schedule(dynamic, 128)
+#pragma omp parallel for schedule(dynamic, 128) if (list.neighbours().size() >= std::size_t(parallelMinimum))
     for (Index i = 0; i < n; ++i)
         for (Index k = offsets[i]; k < offsets[i + 1]; ++k) body(i, neighbours[k]);
 }

@@ -41,49 +41,35 @@ public:
             v[i] = vHalf_[i] + half * a[i];  // prediction for the evaluation
         }
 
+        // Half kick of every evolved field (kept in fh) and its prediction for the evaluation.
+        auto kick = [&](auto& f, const auto& dfdt, auto& fh) {
+            fh.resize(n);
+#pragma omp parallel for schedule(static)
+            for (Index i = 0; i < n; ++i) {
+                fh[i] = f[i] + half * dfdt[i];
+                f[i] = fh[i] + half * dfdt[i];
+            }
+        };
         scalarHalf_.resize(evolved.scalars.size());
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k) {
-            auto& f = store.scalar(evolved.scalars[k].field);
-            const auto& dfdt = store.scalar(evolved.scalars[k].rate);
-            auto& fh = scalarHalf_[k];
-            fh.resize(n);
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                fh[i] = f[i] + half * dfdt[i];
-                f[i] = fh[i] + half * dfdt[i];
-            }
-        }
+        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
+            kick(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalarHalf_[k]);
         vectorHalf_.resize(evolved.vectors.size());
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k) {
-            auto& f = store.vector(evolved.vectors[k].field);
-            const auto& dfdt = store.vector(evolved.vectors[k].rate);
-            auto& fh = vectorHalf_[k];
-            fh.resize(n);
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                fh[i] = f[i] + half * dfdt[i];
-                f[i] = fh[i] + half * dfdt[i];
-            }
-        }
+        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
+            kick(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vectorHalf_[k]);
 
         evaluate(t + dt);
 
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) v[i] = vHalf_[i] + half * a[i];
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k) {
-            auto& f = store.scalar(evolved.scalars[k].field);
-            const auto& dfdt = store.scalar(evolved.scalars[k].rate);
-            const auto& fh = scalarHalf_[k];
+        // Second half kick from the new rates.
+        auto finish = [&](auto& f, const auto& dfdt, const auto& fh) {
 #pragma omp parallel for schedule(static)
             for (Index i = 0; i < n; ++i) f[i] = fh[i] + half * dfdt[i];
-        }
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k) {
-            auto& f = store.vector(evolved.vectors[k].field);
-            const auto& dfdt = store.vector(evolved.vectors[k].rate);
-            const auto& fh = vectorHalf_[k];
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = fh[i] + half * dfdt[i];
-        }
+        };
+        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
+            finish(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalarHalf_[k]);
+        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
+            finish(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vectorHalf_[k]);
         ratesCurrent = true;
     }
 

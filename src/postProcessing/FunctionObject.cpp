@@ -100,6 +100,32 @@ const CaseLayout& FunctionObject<D>::layout() const {
 }
 
 template <int D>
+std::vector<FieldType> FunctionObject<D>::sampledFieldTypes(const ParticleStore<D>& store,
+                                                            const std::vector<std::string>& names,
+                                                            const SourceLocation& where) const {
+    std::vector<std::string> choices;
+    for (const FieldInfo& f : store.fields())
+        if (f.type == FieldType::Scalar || f.type == FieldType::Vector) choices.push_back(f.name);
+    std::vector<FieldType> types;
+    for (const std::string& field : names) {
+        if (!store.has(field)) {
+            std::string msg = type() + " '" + name() + "': unknown field '" + field + "'";
+            const std::string near = closestMatch(field, choices);
+            if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+            msg += "\nThe scalar and vector particle fields are " + joinChoices(choices);
+            throw Error(msg, where);
+        }
+        const FieldType t = store.info(field).type;
+        if (t != FieldType::Scalar && t != FieldType::Vector)
+            throw Error(str() << type() << " '" << name() << "': field '" << field << "' is a " << fieldTypeName(t)
+                              << " field; " << type() << " takes scalar and vector fields " << joinChoices(choices),
+                        where);
+        types.push_back(t);
+    }
+    return types;
+}
+
+template <int D>
 fs::path FunctionObject<D>::outputDirectory() const {
     const std::string start = context_.startTimeName.empty() ? std::string("0") : context_.startTimeName;
     const fs::path dir = layout().postProcessing() / name_ / start;

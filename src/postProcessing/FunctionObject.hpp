@@ -111,6 +111,11 @@ protected:
 
     /// postProcessing/<name>/<startTime>/ (created on each call; call it when writing).
     std::filesystem::path outputDirectory() const;
+
+    /// Types of the fields `names`, each of which must be a scalar or vector field of `store`;
+    /// otherwise an Error at `where` naming this function object and listing the valid fields.
+    std::vector<FieldType> sampledFieldTypes(const ParticleStore<D>& store, const std::vector<std::string>& names,
+                                             const SourceLocation& where) const;
     const FunctionObjectContext& context() const { return context_; }
     /// The case layout; Error if the context has none.
     const CaseLayout& layout() const;

@@ -73,27 +73,7 @@ Probes<D>::Probes(const std::string& name, const Dictionary& dict, const Functio
 
 template <int D>
 void Probes<D>::prepare(const ParticleStore<D>& store) {
-    std::vector<std::string> choices;
-    for (const FieldInfo& f : store.fields())
-        if (f.type == FieldType::Scalar || f.type == FieldType::Vector) choices.push_back(f.name);
-
-    fieldTypes_.clear();
-    for (const std::string& field : fieldNames_) {
-        if (!store.has(field)) {
-            std::string msg = "probes '" + this->name() + "': unknown field '" + field + "'";
-            const std::string near = closestMatch(field, choices);
-            if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-            msg += "\nThe scalar and vector particle fields are " + joinChoices(choices);
-            throw Error(msg, fieldsWhere_);
-        }
-        const FieldType type = store.info(field).type;
-        if (type != FieldType::Scalar && type != FieldType::Vector)
-            throw Error(str() << "probes '" << this->name() << "': field '" << field << "' is a "
-                              << fieldTypeName(type) << " field; probes samples scalar and vector fields "
-                              << joinChoices(choices),
-                        fieldsWhere_);
-        fieldTypes_.push_back(type);
-    }
+    fieldTypes_ = this->sampledFieldTypes(store, fieldNames_, fieldsWhere_);
     if (!store.has("x") || store.info("x").type != FieldType::Vector)
         throw Error(str() << "probes '" << this->name() << "': the store has no position field 'x'", this->where());
     if (maxDistance_ < 0 && (!store.has("h") || store.info("h").type != FieldType::Scalar))

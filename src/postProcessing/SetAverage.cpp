@@ -30,26 +30,7 @@ void SetAverage<D>::prepare(const ParticleStore<D>& store) {
         msg += "\nThe particle sets are " + joinChoices(sets);
         throw Error(msg, setWhere_);
     }
-    std::vector<std::string> choices;
-    for (const FieldInfo& f : store.fields())
-        if (f.type == FieldType::Scalar || f.type == FieldType::Vector) choices.push_back(f.name);
-    fieldTypes_.clear();
-    for (const std::string& field : fieldNames_) {
-        if (!store.has(field)) {
-            std::string msg = "setAverage '" + this->name() + "': unknown field '" + field + "'";
-            const std::string near = closestMatch(field, choices);
-            if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-            msg += "\nThe scalar and vector particle fields are " + joinChoices(choices);
-            throw Error(msg, fieldsWhere_);
-        }
-        const FieldType type = store.info(field).type;
-        if (type != FieldType::Scalar && type != FieldType::Vector)
-            throw Error(str() << "setAverage '" << this->name() << "': field '" << field << "' is a "
-                              << fieldTypeName(type) << " field; setAverage takes scalar and vector fields "
-                              << joinChoices(choices),
-                        fieldsWhere_);
-        fieldTypes_.push_back(type);
-    }
+    fieldTypes_ = this->sampledFieldTypes(store, fieldNames_, fieldsWhere_);
     if (!store.has("m") || store.info("m").type != FieldType::Scalar)
         throw Error(str() << "setAverage '" << this->name() << "': the store has no mass field 'm'", this->where());
 }

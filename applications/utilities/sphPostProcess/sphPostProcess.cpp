@@ -25,6 +25,7 @@ void process(const era::CaseLayout& layout, const std::vector<era::TimeDirectory
     context.writePrecision = writePrecision;
     context.postProcess = true;
     era::FunctionObjectList<D> list(&functions, context);
+    functions.reportUnused();  // typos inside the function-object dictionaries
 
     for (const auto& t : times) {
         std::cout << "Time = " << t.name << "\n";

@@ -326,9 +326,10 @@ TYPED_TEST(NeighbourListTest, resultsDoNotDependOnTheThreadCount) {
     auto x = uniformPoints<D>(n, rng);
     const auto cluster = uniformPoints<D>(n / 2, rng, 0.1, 0.45);
     std::copy(cluster.begin(), cluster.end(), x.begin());
-    std::uniform_real_distribution<Real> u(1, 3);
+    // h in [1, 2] h0, h0 for ~8 neighbours inside the cluster (fewer outside).
+    std::uniform_real_distribution<Real> u(1, 2);
     std::vector<Real> h(n);
-    const Real h0 = TestFixture::hFor(10, n);
+    const Real h0 = TestFixture::hFor(8, (n / 2) / std::pow(0.1, D));
     for (auto& hi : h) hi = h0 * u(rng);
 
     const int before = omp_get_max_threads();
@@ -340,7 +341,8 @@ TYPED_TEST(NeighbourListTest, resultsDoNotDependOnTheThreadCount) {
         orders[t - 1] = NeighbourList<D>::spatialOrder(x, {{0, nOwned}, {nOwned, n}}, lists[t - 1].cellSize());
     }
     omp_set_num_threads(before);
-    EXPECT_GT(lists[0].meanNeighbours(), 10);
+    EXPECT_GT(lists[0].meanNeighbours(), 5);
+    EXPECT_LT(lists[0].meanNeighbours(), 100);
     for (int t = 2; t <= 3; ++t) {
         EXPECT_EQ(lists[t - 1].offsets(), lists[0].offsets()) << t << " threads";
         EXPECT_EQ(lists[t - 1].neighbours(), lists[0].neighbours()) << t << " threads";
