@@ -17,6 +17,44 @@ namespace era {
 
 namespace {
 
+/// Sort candidates by particle index. They arrive as ascending runs (each cell's particles are
+/// in increasing index order), so a bottom-up merge of the runs is cheaper than a general sort.
+/// Returns the sorted array: a.data() or b.data().
+template <class Candidate>
+const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Candidate>& b,
+                                  std::vector<std::size_t>& runs) {
+    const std::size_t m = a.size();
+    runs.clear();
+    runs.push_back(0);
+    for (std::size_t q = 1; q < m; ++q)
+        if (a.data()[q].j < a.data()[q - 1].j) runs.push_back(q);
+    runs.push_back(m);
+    b.resize(m);
+    Candidate* from = a.data();
+    Candidate* to = b.data();
+    while (runs.size() > 2) {
+        std::size_t kept = 0;
+        for (std::size_t r = 0; r + 1 < runs.size(); r += 2) {
+            const std::size_t lo = runs[r], mid = runs[r + 1];
+            const std::size_t hi = r + 2 < runs.size() ? runs[r + 2] : mid;
+            std::size_t p = lo, q = mid, o = lo;
+            while (p < mid && q < hi) {
+                const bool left = from[p].j < from[q].j;
+                to[o++] = left ? from[p] : from[q];
+                p += left;
+                q += !left;
+            }
+            o = std::copy(from + p, from + mid, to + o) - to;
+            std::copy(from + q, from + hi, to + o);
+            runs[kept++] = lo;
+        }
+        runs[kept++] = m;
+        runs.resize(kept);
+        std::swap(from, to);
+    }
+    return from;
+}
+
 /// The neighbour search proper, cell by cell. The particles of one cell share their candidates
 /// (the 3^D adjacent cells): they are gathered once into a per-thread buffer and sorted by index
 /// once, then each particle of the cell keeps the candidates that pass the distance test (one
@@ -48,7 +86,8 @@ void findNeighbours(const CellGrid<D>& grid, const std::vector<NeighbourCandidat
         const int t = omp_get_thread_num();
         ScratchBuffer<J>& buffer = buffers[t];
         buffer.clear();
-        ScratchBuffer<Candidate> near;  // the candidates of the current cell, by index
+        ScratchBuffer<Candidate> near, merged;  // the candidates of the current cell
+        std::vector<std::size_t> runs;
 #pragma omp for schedule(dynamic, 16)
         for (Index c = 0; c < nCells; ++c) {
             const Index kb0 = cellBegin[c], ke0 = cellBegin[c + 1];
@@ -62,9 +101,8 @@ void findNeighbours(const CellGrid<D>& grid, const std::vector<NeighbourCandidat
                 near.resize(at + static_cast<std::size_t>(ke - kb));
                 std::copy(all + kb, all + ke, near.data() + at);
             });
-            const Candidate* cand = near.data();
             const std::size_t m = near.size();
-            std::sort(near.data(), near.data() + m, [](const Candidate& a, const Candidate& b) { return a.j < b.j; });
+            const Candidate* cand = mergeRunsByIndex(near, merged, runs);
 
             for (Index k = kb0; k < ke0; ++k) {
                 const Index i = all[k].j;

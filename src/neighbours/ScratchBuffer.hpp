@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// Description
-///   Growable array of a trivially copyable T that never value-initialises and keeps its
+///   Growable array of a plain (trivially destructible) T that never value-initialises and keeps its
 ///   capacity when cleared: per-thread scratch of the neighbour search, reused between builds
 ///   so that a rebuild touches no fresh pages (page faults are the dominant cost otherwise).
 ///
@@ -19,7 +19,7 @@ namespace era {
 
 template <class T>
 class ScratchBuffer {
-    static_assert(std::is_trivially_copyable_v<T>);
+    static_assert(std::is_trivially_destructible_v<T>);
 
 public:
     T* data() { return data_.get(); }
