@@ -5,6 +5,7 @@
 #include "neighbours/RadixSort.hpp"
 
 #include <limits>
+#include <utility>
 
 #include <omp.h>
 
@@ -22,6 +23,7 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
     cellBegin_.assign(1, 0);
     cellStart_.clear();
     table_.clear();
+    wide_ = false;
     if (n == 0) {
         n_.fill(1);
         lo_.setZero();
@@ -74,42 +76,65 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
     };
     std::array<Real, D> nd;
     cellsPerSide(minCellSize, nd);
-    const Real nMax = *std::max_element(nd.begin(), nd.end());
     // Rounding margin: cell coordinates carry a relative error of a few eps, i.e. up to
     // ~3 eps * nMax cells; two points closer than minCellSize must still be in adjacent cells.
-    Real cs = minCellSize * (1 + 16 * std::numeric_limits<Real>::epsilon() * (nMax + 2));
-    constexpr Real maxCells = 4.611686018427387904e18;  // 2^62: the linear key stays in 64 bits
-    for (Real total = cellsPerSide(cs, nd); total >= maxCells; total = cellsPerSide(cs, nd))
-        cs *= 1.01 * std::pow(total / (0.25 * maxCells), 1.0 / D);
+    Real cs = minCellSize * (1 + 16 * std::numeric_limits<Real>::epsilon() *
+                                     (*std::max_element(nd.begin(), nd.end()) + 2));
+    // Integer cell coordinates: at most 2^40 cells per side (beyond that the positions cannot
+    // resolve the cells anyway); only then is the cell enlarged.
+    constexpr Real maxPerSide = 1099511627776.0;  // 2^40
+    cellsPerSide(cs, nd);
+    if (const Real nMax = *std::max_element(nd.begin(), nd.end()); nMax > maxPerSide) {
+        cs *= 1.01 * nMax / maxPerSide;
+        cellsPerSide(cs, nd);
+    }
+    constexpr Real maxLinear = 4.611686018427387904e18;  // 2^62: the linear cell key fits 64 bits
+    const Real cellsTotal = cellsPerSide(cs, nd);
 
     lo_ = lo;
     cellSize_ = cs;
     invCellSize_ = 1 / cs;
-    std::uint64_t nCells = 1;
-    for (int d = 0; d < D; ++d) {
-        // Same arithmetic as cellOf, so that no coordinate exceeds n_d - 1.
+    for (int d = 0; d < D; ++d)  // the same arithmetic as cellOf: no coordinate exceeds n_d - 1
         n_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * invCellSize_)) + 1;
-        nCells *= static_cast<std::uint64_t>(n_[d]);
-    }
-    hashed_ = static_cast<Real>(nCells) > maxCellsPerParticle * static_cast<Real>(n);
+    wide_ = cellsTotal >= maxLinear;
+    hashed_ = wide_ || cellsTotal > maxCellsPerParticle * static_cast<Real>(n);
 
-    // Linear cell keys, then a stable sort of the particles by key.
+    // Stable sort of the particles by cell: by the linear key c0 + n0 (c1 + n1 c2) when it fits
+    // 64 bits, otherwise (wide grid) by the coordinates, least significant first.
+    std::uint64_t* keys = keys_.data();
+    if (!wide_) {
+        std::uint64_t nCells = 1;
+        for (int d = 0; d < D; ++d) nCells *= static_cast<std::uint64_t>(n_[d]);
 #pragma omp parallel for schedule(static) if (n >= parallelMinimum)
-    for (Index i = 0; i < n; ++i) {
-        const Cell c = cellOf(x[i]);
-        std::uint64_t key = 0, stride = 1;
-        for (int d = 0; d < D; ++d) {
-            key += static_cast<std::uint64_t>(c[d]) * stride;
-            stride *= static_cast<std::uint64_t>(n_[d]);
+        for (Index i = 0; i < n; ++i) {
+            keys_[i] = linearKey(cellOf(x[i]));
+            order_[i] = i;
         }
-        keys_[i] = key;
-        order_[i] = i;
+        radixSortPairs(keys_, order_, bitWidth(nCells - 1), keyScratch_, orderScratch_);
+        keys = keys_.data();
+    } else {
+        cells_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+        for (Index i = 0; i < n; ++i) {
+            cells_[i] = cellOf(x[i]);
+            order_[i] = i;
+        }
+        for (int d = 0; d < D; ++d) {
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+            for (Index k = 0; k < n; ++k) keys_[k] = static_cast<std::uint64_t>(cells_[order_[k]][d]);
+            radixSortPairs(keys_, order_, bitWidth(static_cast<std::uint64_t>(n_[d] - 1)), keyScratch_,
+                           orderScratch_);
+        }
+        keys = nullptr;
     }
-    radixSortPairs(keys_, order_, bitWidth(nCells - 1), keyScratch_, orderScratch_);
+    // Sorted positions k-1 and k in different cells.
+    auto newCell = [&](Index k) {
+        if (k == 0) return true;
+        if (keys) return keys[k] != keys[k - 1];
+        return cells_[order_[k]] != cells_[order_[k - 1]];
+    };
 
-    const std::uint64_t* keys = keys_.data();
-
-    // Runs of equal keys = occupied cells: count per thread block, prefix, fill (parallel).
+    // Runs of equal cells = occupied cells: count per thread block, prefix, fill (parallel).
     {
         std::vector<Index> blockCount;
 #pragma omp parallel if (n >= parallelMinimum)
@@ -119,7 +144,7 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
             blockCount.assign(static_cast<std::size_t>(nt) + 1, 0);
             const Index lo = n * t / nt, hi = n * (t + 1) / nt;
             Index count = 0;
-            for (Index k = lo; k < hi; ++k) count += (k == 0 || keys[k] != keys[k - 1]);
+            for (Index k = lo; k < hi; ++k) count += newCell(k);
             blockCount[t + 1] = count;
 #pragma omp barrier
 #pragma omp single
@@ -130,13 +155,15 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
             }
             Index at = blockCount[t];
             for (Index k = lo; k < hi; ++k)
-                if (k == 0 || keys[k] != keys[k - 1]) cellBegin_[at++] = k;
+                if (newCell(k)) cellBegin_[at++] = k;
         }
         occupied_ = static_cast<Index>(cellBegin_.size()) - 1;
     }
 
     if (!hashed_) {
         // cellStart[c] = first sorted position with key >= c, for c = 0 .. nCells.
+        std::uint64_t nCells = 1;
+        for (int d = 0; d < D; ++d) nCells *= static_cast<std::uint64_t>(n_[d]);
         cellStart_.resize(nCells + 1);
         Index* start = cellStart_.data();
 #pragma omp parallel if (n >= parallelMinimum)
@@ -150,18 +177,19 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
             for (std::uint64_t c = keys[n - 1] + 1; c <= nCells; ++c) start[c] = n;
         }
     } else {
-        // Occupied cells only, in a table at most half full.
+        // Occupied cells only, keyed by their coordinates, in a table at most half full.
         std::uint64_t capacity = 16;
         while (capacity < 2 * static_cast<std::uint64_t>(occupied_)) capacity <<= 1;
         table_.assign(capacity, Slot{});
         mask_ = capacity - 1;
         for (Index c = 0; c < occupied_; ++c) {
-            const std::uint64_t key = keys[cellBegin_[c]];
-            std::uint64_t s = mix(key) & mask_;
-            while (table_[s].key != emptyKey) s = (s + 1) & mask_;
-            table_[s] = Slot{key, cellBegin_[c], cellBegin_[c + 1]};
+            const Cell cell = cellOf(x[order_[cellBegin_[c]]]);
+            std::uint64_t s = hash(cell) & mask_;
+            while (table_[s].begin >= 0) s = (s + 1) & mask_;
+            table_[s] = Slot{cell, cellBegin_[c], cellBegin_[c + 1]};
         }
     }
+    if (wide_) cells_ = {};
 }
 
 template <int D>
@@ -170,6 +198,13 @@ std::size_t CellGrid<D>::bytes() const {
            (cellStart_.capacity() + cellBegin_.capacity()) * sizeof(Index) + table_.capacity() * sizeof(Slot) +
            (keys_.capacity() + keyScratch_.capacity()) * sizeof(std::uint64_t) +
            orderScratch_.capacity() * sizeof(Index);
+}
+
+template <int D>
+void CellGrid<D>::releaseScratch() {
+    std::vector<std::uint64_t>().swap(keys_);
+    std::vector<std::uint64_t>().swap(keyScratch_);
+    std::vector<Index>().swap(orderScratch_);
 }
 
 template class CellGrid<1>;

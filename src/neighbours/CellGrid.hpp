@@ -9,11 +9,13 @@
 ///       cells, filled in parallel from the sorted keys; the 3^(D-1) rows of adjacent cells are
 ///       each one contiguous run of the sorted particles;
 ///     - hashed grid (more cells than that, e.g. a compact cloud plus far outliers): only the
-///       occupied cells, found through an open-addressing hash table keyed by the cell key.
+///       occupied cells, found through an open-addressing hash table keyed by the cell's
+///       integer coordinates. Past 2^62 cells the linear key would overflow: the particles are
+///       then sorted by their coordinates (one radix sort per direction) instead.
 ///   Particles in a cell keep increasing index order. The cell side is enlarged by a relative
 ///   16 * eps * (cells per side + 2) so that rounding in the cell coordinates can never put two
-///   points closer than minCellSize into non-adjacent cells; it is enlarged further only if the
-///   grid would exceed 2^62 cells (the cell key is a 64-bit integer).
+///   points closer than minCellSize into non-adjacent cells; it is enlarged further only past
+///   2^40 cells per side, where positions no longer resolve the cells.
 ///
 /// Usage
 ///   CellGrid<2> grid;
@@ -76,12 +78,13 @@ public:
     void forEachAdjacentRange(const Cell& c, F&& f) const;
 
     std::size_t bytes() const;
+    /// Free the sort scratch (cell keys and radix buffers, 24 bytes a particle) until the next build.
+    void releaseScratch();
 
 private:
-    static constexpr std::uint64_t emptyKey = ~std::uint64_t(0);
     struct Slot {
-        std::uint64_t key = emptyKey;
-        Index begin = 0;
+        Cell cell{};
+        Index begin = -1;  ///< -1: empty slot
         Index end = 0;
     };
     static std::uint64_t mix(std::uint64_t k) {  // splitmix64 finaliser
@@ -92,11 +95,24 @@ private:
         k ^= k >> 31;
         return k;
     }
-    const Slot* find(std::uint64_t key) const {
-        for (std::uint64_t s = mix(key) & mask_;; s = (s + 1) & mask_) {
+    static std::uint64_t hash(const Cell& c) {
+        std::uint64_t h = 0;
+        for (int d = 0; d < D; ++d) h = mix(h ^ static_cast<std::uint64_t>(c[d]));
+        return h;
+    }
+    std::uint64_t linearKey(const Cell& c) const {
+        std::uint64_t key = 0, stride = 1;
+        for (int d = 0; d < D; ++d) {
+            key += static_cast<std::uint64_t>(c[d]) * stride;
+            stride *= static_cast<std::uint64_t>(n_[d]);
+        }
+        return key;
+    }
+    const Slot* find(const Cell& c) const {
+        for (std::uint64_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
             const Slot& slot = table_[s];
-            if (slot.key == key) return &slot;
-            if (slot.key == emptyKey) return nullptr;
+            if (slot.begin < 0) return nullptr;
+            if (slot.cell == c) return &slot;
         }
     }
 
@@ -105,6 +121,7 @@ private:
     Real invCellSize_ = 0;
     Cell n_{};
     bool hashed_ = false;
+    bool wide_ = false;  ///< more than 2^62 cells: sorted by coordinates, not by a linear key
     Index occupied_ = 0;
 
     std::vector<Index> order_;
@@ -114,6 +131,7 @@ private:
     std::uint64_t mask_ = 0;
     std::vector<std::uint64_t> keys_, keyScratch_;
     std::vector<Index> orderScratch_;
+    std::vector<Cell> cells_;  ///< wide grids only, during the build
 };
 
 template <int D>
@@ -125,30 +143,28 @@ void CellGrid<D>::forEachAdjacentRange(const Cell& c, F&& f) const {
     constexpr int rows = D == 1 ? 1 : (D == 2 ? 3 : 9);
     for (int r = 0; r < rows; ++r) {
         // Row offset in directions 1..D-1, each in {-1, 0, 1}.
-        std::uint64_t rowKey = 0;
-        std::uint64_t stride = static_cast<std::uint64_t>(n_[0]);
+        Cell row = c;
         bool inside = true;
         int code = r;
         for (int d = 1; d < D; ++d) {
-            const std::int64_t cd = c[d] + (code % 3) - 1;
+            row[d] = c[d] + (code % 3) - 1;
             code /= 3;
-            if (cd < 0 || cd >= n_[d]) {
-                inside = false;
-                break;
-            }
-            rowKey += static_cast<std::uint64_t>(cd) * stride;
-            stride *= static_cast<std::uint64_t>(n_[d]);
+            inside = inside && row[d] >= 0 && row[d] < n_[d];
         }
         if (!inside) continue;
         if (!hashed_) {
+            row[0] = 0;
+            const std::uint64_t rowKey = linearKey(row);
             const Index b = cellStart_[rowKey + x0];
             const Index e = cellStart_[rowKey + x1 + 1];
             if (b < e) f(b, e);
         } else {
-            // Occupied cells of consecutive keys are consecutive runs: merge them into one range.
+            // Occupied cells of one row are consecutive runs (cells sorted with direction 0
+            // fastest): merge them into one range.
             Index b = 0, e = -1;
             for (std::int64_t cx = x0; cx <= x1; ++cx) {
-                if (const Slot* s = find(rowKey + static_cast<std::uint64_t>(cx))) {
+                row[0] = cx;
+                if (const Slot* s = find(row)) {
                     if (e < 0) b = s->begin;
                     e = s->end;
                 }

@@ -226,10 +226,11 @@ std::size_t NeighbourList<D>::scratchBytes() const {
 
 template <int D>
 void NeighbourList<D>::releaseScratch() {
-    sorted_ = {};
-    listStart_ = {};
+    std::vector<NeighbourCandidate<D>>().swap(sorted_);
+    std::vector<std::uint64_t>().swap(listStart_);
     scratch32_.clear();
     scratch64_.clear();
+    grid_.releaseScratch();
 }
 
 template <int D>

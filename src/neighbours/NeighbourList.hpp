@@ -10,10 +10,15 @@
 ///   support * max h + skin: with h varying by a factor F the small-h particles test ~F^D more
 ///   candidates than they need (a multi-level grid would fix that; not needed so far).
 ///
-///   Build: O(N) binning (CellGrid), then in parallel over blocks of owned particles a
-///   branch-free distance test over the 3^(D-1) contiguous rows of adjacent cells, sort of each
-///   list, and an ordered append of the blocks (no second pass, no per-particle allocation).
-///
+///   Build: O(N) parallel binning (CellGrid: radix sort by cell, dense or hashed cells), then,
+///   in parallel over occupied cells, the candidates of the 3^D adjacent cells are gathered once
+///   per cell and merged into index order; each particle of the cell keeps those that pass a
+///   branch-free distance test, so its list comes out sorted. Lists go to per-thread scratch
+///   (32-bit indices) and are copied into the CSR array after one prefix sum. The scratch is
+///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
+///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
+///   10^6 particles): ~0.25 s on one thread, ~0.15 s on two, when the cores are free.
+
 ///   Reuse (Verlet 1967): between builds each particle moves by at most dmax and h grows by at
 ///   most dh; every pair with |x_i - x_j| < support * max(h_i, h_j) now was listed at the build
 ///   if 2 dmax + support * dh <= skin. needsRebuild() tests exactly that; with fixed h it is
@@ -82,9 +87,10 @@ public:
     double meanNeighbours() const;
     std::size_t builds() const { return builds_; }  ///< number of builds so far
     std::size_t bytes() const;                      ///< memory held (lists, grid, saved state, scratch)
-    /// Of bytes(): the search scratch kept for the next build (~4 bytes a pair + ~48 a particle).
+    /// Of bytes(): the search scratch kept for the next build (~4 bytes a pair + ~48 a particle;
+    /// the grid's sort scratch, 24 bytes a particle, is counted in bytes() only).
     std::size_t scratchBytes() const;
-    /// Free the search scratch (the next build allocates it again, at the cost of page faults).
+    /// Free the search and grid scratch (the next build allocates it again, with page faults).
     void releaseScratch();
 
     const Settings& settings() const { return settings_; }

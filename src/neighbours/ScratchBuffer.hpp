@@ -22,6 +22,16 @@ class ScratchBuffer {
     static_assert(std::is_trivially_destructible_v<T>);
 
 public:
+    ScratchBuffer() = default;
+    /// Copies start empty: the contents are scratch, meaningful only during one computation.
+    ScratchBuffer(const ScratchBuffer&) {}
+    ScratchBuffer& operator=(const ScratchBuffer&) {
+        size_ = 0;
+        return *this;
+    }
+    ScratchBuffer(ScratchBuffer&&) noexcept = default;
+    ScratchBuffer& operator=(ScratchBuffer&&) noexcept = default;
+
     T* data() { return data_.get(); }
     const T* data() const { return data_.get(); }
     std::size_t size() const { return size_; }

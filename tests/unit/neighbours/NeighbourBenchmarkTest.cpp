@@ -29,12 +29,13 @@ void benchmark(Index n, Real targetNeighbours) {
     const std::vector<Real> h(n, cutoffFor<D>(targetNeighbours, 1.0) / (support * (1 + skinFraction)));
 
     const int before = omp_get_max_threads();
+    // One list per thread count, built once untimed first (its first build allocates and touches
+    // all memory: page faults, not search work).
+    std::vector<NeighbourList<D>> lists(2, NeighbourList<D>({.skinFraction = skinFraction}));
     for (const char* order : {"random", "sorted"}) {
         if (order[0] == 's') {
-            NeighbourList<D> probe;
-            probe.build(x, h, support, n);
             const auto t0 = std::chrono::steady_clock::now();
-            const auto perm = NeighbourList<D>::spatialOrder(x, {{0, n}}, probe.cellSize());
+            const auto perm = NeighbourList<D>::spatialOrder(x, {{0, n}}, lists[0].cellSize());
             const double tSort = seconds(t0);
             auto sorted = x;
             for (Index k = 0; k < n; ++k) sorted[k] = x[perm[k]];
@@ -43,8 +44,8 @@ void benchmark(Index n, Real targetNeighbours) {
         }
         for (int threads : {1, 2}) {
             omp_set_num_threads(threads);
-            NeighbourList<D> list({.skinFraction = skinFraction});
-            list.build(x, h, support, n);  // warm-up: allocation of the arrays
+            NeighbourList<D>& list = lists[threads - 1];
+            if (list.builds() == 0) list.build(x, h, support, n);
             const auto t0 = std::chrono::steady_clock::now();
             list.build(x, h, support, n);
             const double tBuild = seconds(t0);
@@ -58,7 +59,7 @@ void benchmark(Index n, Real targetNeighbours) {
                         list.meanNeighbours(), pairs / tBuild, tCheck,
                         static_cast<double>(list.bytes()) / static_cast<double>(n));
             EXPECT_FALSE(rebuild);
-            // The particle count is the one asked for (a few less near the walls).
+            // The neighbour count is the one asked for (a few less near the walls).
             EXPECT_NEAR(list.meanNeighbours(), targetNeighbours, 0.1 * targetNeighbours);
         }
     }

@@ -80,7 +80,6 @@ TYPED_TEST(NeighbourListTest, randomParticlesMatchBruteForceOnDenseAndHashedGrid
     const double mean = TestFixture::expectMatchesBruteForce(dense, x, h, n);
     EXPECT_GT(mean, 14);  // ~20 away from the walls
     EXPECT_LT(mean, 21);
-    EXPECT_EQ(dense.builds(), 1u);
     EXPECT_GE(dense.bytes(), dense.neighbours().size() * sizeof(Index) + n * (sizeof(typename TestFixture::Vector)));
 
     NeighbourList<D> hashed({.skinFraction = 0.1, .maxCellsPerParticle = 0});  // force the hash table
@@ -88,6 +87,16 @@ TYPED_TEST(NeighbourListTest, randomParticlesMatchBruteForceOnDenseAndHashedGrid
     EXPECT_TRUE(hashed.hashedGrid());
     EXPECT_EQ(hashed.offsets(), dense.offsets());
     EXPECT_EQ(hashed.neighbours(), dense.neighbours());
+
+    // Scratch kept between builds is counted, can be released, and changes nothing.
+    const std::size_t held = dense.bytes();
+    EXPECT_GE(dense.scratchBytes(), dense.neighbours().size() * sizeof(std::uint32_t));
+    dense.releaseScratch();
+    EXPECT_EQ(dense.scratchBytes(), 0u);
+    EXPECT_LT(dense.bytes(), held);
+    dense.build(x, h, TestFixture::support, n);
+    EXPECT_EQ(dense.neighbours(), hashed.neighbours());
+    EXPECT_EQ(dense.builds(), 2u);
 }
 
 TYPED_TEST(NeighbourListTest, stronglyClusteredParticlesWithFarOutliersMatchBruteForce) {
