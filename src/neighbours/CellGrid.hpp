@@ -53,7 +53,7 @@ public:
     Index size() const { return static_cast<Index>(order_.size()); }
     Real cellSize() const { return cellSize_; }
     bool hashed() const { return hashed_; }
-    const Cell& cells() const { return n_; }    ///< cells per direction
+    const Cell& cellsPerDirection() const { return n_; }
     Index occupiedCells() const { return occupied_; }
 
     /// Particle indices in cell order (stable: increasing index within a cell).

@@ -65,11 +65,11 @@ const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Can
 /// into place, in parallel over i. Threads meet at two barriers only (no ordered hand-over),
 /// which matters when the cores are shared.
 template <int D, class J>
-void findNeighbours(const CellGrid<D>& grid, const std::vector<NeighbourCandidate<D>>& sorted, Real skin,
+void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::NeighbourCandidate<D>>& sorted, Real skin,
                     Index nOwned, std::vector<Index>& offsets, std::vector<Index>& neighbours,
                     std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart) {
     using Vector = typename Dim<D>::Vector;
-    using Candidate = NeighbourCandidate<D>;
+    using Candidate = detail::NeighbourCandidate<D>;
     constexpr int threadShift = 48;  // listStart = thread << 48 | start in that thread's buffer
     const Index nCells = grid.occupiedCells();
     const Index* cellBegin = grid.cellBegins().data();
@@ -218,7 +218,8 @@ bool NeighbourList<D>::needsRebuild(const std::vector<Vector>& x, const std::vec
 
 template <int D>
 std::size_t NeighbourList<D>::scratchBytes() const {
-    std::size_t bytes = sorted_.capacity() * sizeof(NeighbourCandidate<D>) + listStart_.capacity() * sizeof(std::uint64_t);
+    std::size_t bytes =
+        sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) + listStart_.capacity() * sizeof(std::uint64_t);
     for (const auto& b : scratch32_) bytes += b.capacity() * sizeof(std::uint32_t);
     for (const auto& b : scratch64_) bytes += b.capacity() * sizeof(Index);
     return bytes;
@@ -226,7 +227,7 @@ std::size_t NeighbourList<D>::scratchBytes() const {
 
 template <int D>
 void NeighbourList<D>::releaseScratch() {
-    std::vector<NeighbourCandidate<D>>().swap(sorted_);
+    std::vector<detail::NeighbourCandidate<D>>().swap(sorted_);
     std::vector<std::uint64_t>().swap(listStart_);
     scratch32_.clear();
     scratch64_.clear();
@@ -293,7 +294,8 @@ std::vector<Index> NeighbourList<D>::spatialOrder(const std::vector<Vector>& x,
         for (Index k = 0; k < m; ++k) {
             typename HilbertCurve<D>::Cell c;
             for (int d = 0; d < D; ++d)
-                c[d] = std::min<std::uint64_t>(static_cast<std::uint64_t>(std::floor((x[b + k][d] - lo[d]) * inv)), top);
+                c[d] = std::min<std::uint64_t>(
+                    static_cast<std::uint64_t>(std::floor((x[b + k][d] - lo[d]) * inv)), top);
             keys[k] = HilbertCurve<D>::index(c, bits);
             values[k] = b + k;
         }

@@ -17,7 +17,8 @@
 ///   (32-bit indices) and are copied into the CSR array after one prefix sum. The scratch is
 ///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
 ///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
-///   10^6 particles): ~0.25 s on one thread, ~0.15 s on two, when the cores are free.
+///   10^6 particles, cores otherwise idle): 0.23 s on one thread, 0.15 s on two when the
+///   particles are spatially sorted; 0.34 s / 0.21 s in random order.
 
 ///   Reuse (Verlet 1967): between builds each particle moves by at most dmax and h grows by at
 ///   most dh; every pair with |x_i - x_j| < support * max(h_i, h_j) now was listed at the build
@@ -48,6 +49,7 @@
 
 namespace era {
 
+namespace detail {
 /// A particle as the neighbour search reads it, in grid order: one cache stream.
 template <int D>
 struct NeighbourCandidate {
@@ -55,6 +57,7 @@ struct NeighbourCandidate {
     Real sh;  ///< support * h
     Index j;  ///< particle index
 };
+}  // namespace detail
 
 template <int D>
 class NeighbourList {
@@ -101,7 +104,8 @@ public:
 
     /// Permutation (new[k] = old[perm[k]]) that orders the particles of each range [begin, end)
     /// by grid cell along a Hilbert curve of cells of size cellSize (increasing old index within
-    /// a cell); ranges must not overlap, particles outside all ranges keep their place. For
+    /// a cell; coarser cells if a range spans more than 2^(63/D) cells per side); ranges must not
+    /// overlap, particles outside all ranges keep their place; deterministic. For
     /// ParticleStore::permute (which requires each particle set to map onto itself).
     static std::vector<Index> spatialOrder(const std::vector<Vector>& x,
                                            const std::vector<std::pair<Index, Index>>& ranges, Real cellSize);
@@ -118,7 +122,7 @@ private:
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
     // Search scratch, kept between builds (freed by releaseScratch).
-    std::vector<NeighbourCandidate<D>> sorted_;            ///< particles in grid order
+    std::vector<detail::NeighbourCandidate<D>> sorted_;            ///< particles in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
     CellGrid<D> grid_;
     std::vector<ScratchBuffer<std::uint32_t>> scratch32_;  ///< per thread, when indices fit 32 bits

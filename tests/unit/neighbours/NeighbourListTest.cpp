@@ -217,7 +217,8 @@ TYPED_TEST(NeighbourListTest, particlesExactlyOnCellFacesAndAtTheCutOff) {
         TestFixture::expectMatchesBruteForce(list, x, h, n);
         for (auto [i, j] : faceCrossing) {
             const auto li = listOf(list, i);
-            EXPECT_TRUE(std::binary_search(li.begin(), li.end(), j)) << "pair across a cell face lost: " << i << " " << j;
+            EXPECT_TRUE(std::binary_search(li.begin(), li.end(), j))
+                << "pair across a cell face lost: " << i << " " << j;
         }
     }
 }
