@@ -46,7 +46,9 @@ void installStopHandlers() {
     struct sigaction action {};
     action.sa_handler = onStopSignal;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
+    // SA_RESTART: a write to the log that the signal interrupts is resumed, not failed (a failed
+    // write would leave std::cout in a bad state and lose the rest of the log).
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
 }
