@@ -319,6 +319,23 @@ class RunControlOptions(unittest.TestCase):
 
 
 class Hydrodynamics(unittest.TestCase):
+    def test_predictor_corrector_solves_sod_as_well_as_the_leapfrog(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            case = os.path.join(tmp, "sod")
+            shutil.copytree(os.path.join(SOURCE, "tutorials", "hydro", "sodShockTube1D"), case)
+            edit(os.path.join(case, "system", "sphSchemes"), "integrator      leapfrog;",
+                 "integrator      predictorCorrector;")
+            run("eraCaseSetup", case=case, check=0)
+            run("sphSolve", case=case, check=0)
+            with open(os.path.join(case, "postProcessing", "sodError", "0", "exactError.dat")) as f:
+                rows = [line.split() for line in f if line.strip() and not line.startswith("#")]
+            l1 = float(rows[-1][1])
+            print(f"predictorCorrector Sod L1(rho) at t = {rows[-1][0]}: {l1:.5f} (measured 0.00373)")
+            self.assertLess(l1, 0.0041)
+        finally:
+            shutil.rmtree(tmp)
+
     def test_restart_is_exact_with_hydrodynamics_and_resorting(self):
         tmp = tempfile.mkdtemp()
         try:

@@ -12,11 +12,13 @@ Dictionary gravityDict(const std::string& value) {
 }
 }  // namespace
 
-// Constant acceleration: kick-drift-kick leapfrog is exact, x = x0 + v0 t + g t^2 / 2.
-TEST(LeapfrogIntegrator, ballisticMotionIsExactToRoundOff) {
+// Constant acceleration: both integrators are exact, x = x0 + v0 t + g t^2 / 2.
+class BallisticMotion : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BallisticMotion, isExactToRoundOff) {
     ParticleStore<2> store;
     EvolvedFields evolved;
-    auto integrator = Integrator<2>::New(Dictionary());
+    auto integrator = Integrator<2>::New(Dictionary::readString("integrator " + GetParam() + ";"));
     integrator->registerFields(store, evolved);
     auto gravity = Package<2>::New("gravity", gravityDict("(0 -9.81 0) [m/s^2]"), PackageContext{});
     gravity->registerFields(store, evolved);
@@ -28,7 +30,9 @@ TEST(LeapfrogIntegrator, ballisticMotionIsExactToRoundOff) {
     v[1] = {-3, 8};
     const auto x0 = x, v0 = v;
 
+    int evaluations = 0;
     auto evaluate = [&](double t) {
+        ++evaluations;
         auto& a = store.vector("dvdt");
         for (auto& ai : a) ai.setZero();
         gravity->run(Stage::forces, store, t);
@@ -43,7 +47,11 @@ TEST(LeapfrogIntegrator, ballisticMotionIsExactToRoundOff) {
         EXPECT_NEAR((x[i] - exact).norm(), 0.0, 1e-12);
         EXPECT_NEAR((v[i] - (v0[i] + g * t)).norm(), 0.0, 1e-12);
     }
+    // one evaluation per step for the leapfrog (plus the first), two for the predictor-corrector
+    EXPECT_EQ(evaluations, GetParam() == "leapfrog" ? 1001 : 2000);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, BallisticMotion, ::testing::Values("leapfrog", "predictorCorrector"));
 
 TEST(Gravity, outOfPlaneComponentIsAnError) {
     EXPECT_THROW(Package<2>::New("gravity", gravityDict("(0 0 -9.81)"), PackageContext{}), Error);
