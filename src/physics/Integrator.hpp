@@ -28,6 +28,11 @@ public:
     /// x, v, dvdt (dvdt is written with the fields so that a restart resumes exactly).
     virtual void registerFields(ParticleStore<D>& store, EvolvedFields& evolved);
 
+    /// True when, after a step, the rate fields are the derivatives of the new state (so that
+    /// rates read back on a restart can be used as they are); false for schemes that leave the
+    /// rates of an intermediate stage.
+    virtual bool leavesCurrentRates() const { return true; }
+
     /// Advance by dt. `ratesCurrent` says whether the rate fields hold the derivatives of the
     /// present state (true after a step, or after a restart that read them back).
     virtual void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,

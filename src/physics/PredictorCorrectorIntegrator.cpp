@@ -25,6 +25,8 @@ public:
 
     explicit PredictorCorrectorIntegrator(const Dictionary&) {}
 
+    bool leavesCurrentRates() const override { return false; }
+
     void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,
               const std::function<void(double)>& evaluate, bool& ratesCurrent) override {
         if (!ratesCurrent) evaluate(t);

@@ -141,10 +141,13 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     readParticleFields(startDir, store_, optional);
     // The stored rates and derived fields are used only if every one of them was read, for every
     // set; otherwise the first evaluation computes them all.
-    ratesCurrent_ = !store_.sets().empty();
+    stateComplete_ = !store_.sets().empty();
     for (const auto& set : store_.sets())
         for (const auto& f : optional)
-            if (store_.info(f).write && !fs::exists(startDir / "particles" / set.name / f)) ratesCurrent_ = false;
+            if (store_.info(f).write && !fs::exists(startDir / "particles" / set.name / f)) stateComplete_ = false;
+
+    // Stored rates of a scheme that leaves a midpoint's rates are recomputed by its first step.
+    ratesCurrent_ = stateComplete_ && integrator_->leavesCurrentRates();
 
     for (auto& p : packages_) p->initialise(store_);
 
@@ -282,9 +285,10 @@ int Solver<D>::run() {
     installStopHandlers();
     // The state at the start must be complete (pressure, sound speed, rates) before the first
     // time-step vote and the first function-object sample.
-    if (!ratesCurrent_) {
+    if (!stateComplete_) {
         evaluate(time_.value());
         ratesCurrent_ = true;
+        stateComplete_ = true;
     }
     functions_.step(store_, SampleTime{time_.value(), time_.index(), true});
 

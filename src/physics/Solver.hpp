@@ -86,7 +86,8 @@ private:
     std::unique_ptr<Integrator<D>> integrator_;
     std::vector<std::unique_ptr<Package<D>>> packages_;
     FunctionObjectList<D> functions_;
-    bool ratesCurrent_ = false;
+    bool ratesCurrent_ = false;   ///< the rate fields are the derivatives of the present state
+    bool stateComplete_ = false;  ///< every derived field holds a value (read back, or evaluated)
     long long logInterval_ = 1;
     double collapseFraction_ = 1e-6;
     double firstStableDeltaT_ = 0;

@@ -337,6 +337,11 @@ class Hydrodynamics(unittest.TestCase):
             shutil.rmtree(tmp)
 
     def test_restart_is_exact_with_hydrodynamics_and_resorting(self):
+        for integrator in ("leapfrog", "predictorCorrector"):
+            with self.subTest(integrator=integrator):
+                self.check_restart(integrator)
+
+    def check_restart(self, integrator):
         tmp = tempfile.mkdtemp()
         try:
             cases = {}
@@ -346,6 +351,8 @@ class Hydrodynamics(unittest.TestCase):
                 edit(os.path.join(case, "system", "controlDict"), "endTime         0.2;", "endTime         0.1;")
                 edit(os.path.join(case, "constant", "sphProperties"), "eta              1.3;",
                      "eta              1.3;\n        resortInterval   7;")
+                edit(os.path.join(case, "system", "sphSchemes"), "integrator      leapfrog;",
+                     f"integrator      {integrator};")
                 run("eraCaseSetup", case=case, check=0)
                 cases[name] = case
             run("sphSolve", case=cases["whole"], check=0)
@@ -358,7 +365,7 @@ class Hydrodynamics(unittest.TestCase):
                 for field in ("x", "v", "rho", "e", "h", "p", "id"):
                     a = read_bytes(os.path.join(cases["whole"], "0.1", "particles", body, field))
                     b = read_bytes(os.path.join(cases["parts"], "0.1", "particles", body, field))
-                    self.assertEqual(a, b, f"{body}/{field} differs after a restart")
+                    self.assertEqual(a, b, f"{integrator}: {body}/{field} differs after a restart")
         finally:
             shutil.rmtree(tmp)
 
