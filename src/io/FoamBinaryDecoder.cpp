@@ -6,18 +6,6 @@
 
 namespace era {
 
-namespace {
-
-template <class T>
-T byteSwap(T v) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    std::reverse(b, b + sizeof(T));
-    std::memcpy(&v, b, sizeof(T));
-    return v;
-}
-
-}  // namespace
 
 FoamArch parseFoamArch(const std::string& arch, const SourceLocation& where) {
     FoamArch a;

@@ -13,12 +13,23 @@
 
 #include "io/FoamListReader.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
 namespace era {
+
+/// The value with its bytes in reverse order (little- <-> big-endian).
+template <class T>
+T byteSwap(T v) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
 
 struct FoamArch {
     bool littleEndian = true;

@@ -80,15 +80,6 @@ std::string locationOf(const fs::path& timeDir, const std::string& given) {
     return name;
 }
 
-template <class T>
-T byteSwap(T v) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    std::reverse(b, b + sizeof(T));
-    std::memcpy(&v, b, sizeof(T));
-    return v;
-}
-
 /// Append `v` as little-endian raw bytes.
 template <class T>
 void appendRaw(std::string& out, T v) {

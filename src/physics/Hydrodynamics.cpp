@@ -197,11 +197,7 @@ public:
         const Index n = store.size();
         double dt = great;
 #pragma omp parallel for reduction(min : dt) schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            if (signal[i] > 0) dt = std::min(dt, maxCo_ * h[i] / signal[i]);
-            const Real a = accel[i].norm();
-            if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h[i] / a));
-        }
+        for (Index i = 0; i < n; ++i) dt = std::min(dt, particleDeltaT(h[i], signal[i], accel[i]));
         return dt;
     }
 
@@ -212,8 +208,7 @@ public:
         Index worst = -1;
         double dtMin = great;
         for (Index i = 0; i < store.size(); ++i) {
-            double dt = signal[i] > 0 ? maxCo_ * h[i] / signal[i] : great;
-            if (accel[i].norm() > 0) dt = std::min(dt, 0.25 * std::sqrt(h[i] / accel[i].norm()));
+            const double dt = particleDeltaT(h[i], signal[i], accel[i]);
             if (dt < dtMin) {
                 dtMin = dt;
                 worst = i;
@@ -228,6 +223,15 @@ public:
     }
 
 private:
+    /// The step particle i allows: Courant maxCo h / signal speed, and the force condition
+    /// 0.25 sqrt(h / |a|) (Monaghan 1992); great when neither limits it.
+    double particleDeltaT(Real h, Real signal, const Vector& accel) const {
+        double dt = signal > 0 ? maxCo_ * h / signal : great;
+        const Real a = accel.norm();
+        if (a > 0) dt = std::min(dt, 0.25 * std::sqrt(h / a));
+        return dt;
+    }
+
     /// Material (set) index of every particle, refreshed when the store changes size.
     const std::vector<int>& setIndex(const ParticleStore<D>& store) {
         if (static_cast<Index>(setIndex_.size()) != store.size()) {

@@ -13,8 +13,28 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace era {
+
+/// One saved array per field in EvolvedFields, and the loop over those fields written once:
+/// `apply(store, evolved, f)` calls f(field, rate, saved) for every scalar pair, then for every
+/// vector pair (f is a generic lambda, so one body serves both types).
+template <int D>
+struct EvolvedCopies {
+    std::vector<std::vector<Real>> scalars;
+    std::vector<std::vector<typename Dim<D>::Vector>> vectors;
+
+    template <class F>
+    void apply(ParticleStore<D>& store, const EvolvedFields& evolved, F&& f) {
+        scalars.resize(evolved.scalars.size());
+        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
+            f(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalars[k]);
+        vectors.resize(evolved.vectors.size());
+        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
+            f(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vectors[k]);
+    }
+};
 
 template <int D>
 class Integrator {

@@ -50,33 +50,24 @@ public:
                 f[i] = fh[i] + half * dfdt[i];
             }
         };
-        scalarHalf_.resize(evolved.scalars.size());
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
-            kick(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalarHalf_[k]);
-        vectorHalf_.resize(evolved.vectors.size());
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
-            kick(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vectorHalf_[k]);
+        half_.apply(store, evolved, kick);
 
         evaluate(t + dt);
 
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) v[i] = vHalf_[i] + half * a[i];
         // Second half kick from the new rates.
-        auto finish = [&](auto& f, const auto& dfdt, const auto& fh) {
+        auto finish = [&](auto& f, const auto& dfdt, auto& fh) {
 #pragma omp parallel for schedule(static)
             for (Index i = 0; i < n; ++i) f[i] = fh[i] + half * dfdt[i];
         };
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
-            finish(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalarHalf_[k]);
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
-            finish(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vectorHalf_[k]);
+        half_.apply(store, evolved, finish);
         ratesCurrent = true;
     }
 
 private:
     std::vector<Vector> vHalf_;
-    std::vector<std::vector<Real>> scalarHalf_;
-    std::vector<std::vector<Vector>> vectorHalf_;
+    EvolvedCopies<D> half_;  ///< the evolved fields at the half step
 };
 
 ERA_REGISTER_DIMS(Integrator, LeapfrogIntegrator, "leapfrog")

@@ -49,12 +49,7 @@ public:
 #pragma omp parallel for schedule(static)
             for (Index i = 0; i < n; ++i) f[i] = f0[i] + half * dfdt[i];
         };
-        scalar0_.resize(evolved.scalars.size());
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
-            predict(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalar0_[k]);
-        vector0_.resize(evolved.vectors.size());
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
-            predict(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vector0_[k]);
+        start_.apply(store, evolved, predict);
 
         evaluate(t + half);
 
@@ -63,22 +58,18 @@ public:
             v[i] = v0_[i] + dt * a[i];
             x[i] = x0_[i] + half * (v0_[i] + v[i]);
         }
-        auto correct = [&](auto& f, const auto& dfdt, const auto& f0) {
+        auto correct = [&](auto& f, const auto& dfdt, auto& f0) {
 #pragma omp parallel for schedule(static)
             for (Index i = 0; i < n; ++i) f[i] = f0[i] + dt * dfdt[i];
         };
-        for (std::size_t k = 0; k < evolved.scalars.size(); ++k)
-            correct(store.scalar(evolved.scalars[k].field), store.scalar(evolved.scalars[k].rate), scalar0_[k]);
-        for (std::size_t k = 0; k < evolved.vectors.size(); ++k)
-            correct(store.vector(evolved.vectors[k].field), store.vector(evolved.vectors[k].rate), vector0_[k]);
+        start_.apply(store, evolved, correct);
         // The rates in the store are those of the midpoint, not of the new state.
         ratesCurrent = false;
     }
 
 private:
     std::vector<Vector> x0_, v0_;
-    std::vector<std::vector<Real>> scalar0_;
-    std::vector<std::vector<Vector>> vector0_;
+    EvolvedCopies<D> start_;  ///< the evolved fields at the start of the step
 };
 
 ERA_REGISTER_DIMS(Integrator, PredictorCorrectorIntegrator, "predictorCorrector")

@@ -150,6 +150,15 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     ratesCurrent_ = stateComplete_ && integrator_->leavesCurrentRates();
 
     for (auto& p : packages_) p->initialise(store_);
+    // The stages in their order, each with the packages that take part in it (empty stages left out).
+    for (Stage stage : stageOrder()) {
+        std::vector<Package<D>*> members;
+        for (auto& p : packages_) {
+            const auto stages = p->stages();
+            if (std::find(stages.begin(), stages.end(), stage) != stages.end()) members.push_back(p.get());
+        }
+        if (!members.empty()) stagePackages_.emplace_back(stage, std::move(members));
+    }
 
     // Function objects: those of controlDict, plus the VTK output at write times.
     FunctionObjectContext fo;
@@ -199,18 +208,10 @@ void Solver<D>::evaluate(double t) {
         auto& r = store_.vector(p.rate);
         std::fill(r.begin(), r.end(), Dim<D>::Vector::Zero());
     }
-    for (Stage stage : stageOrder()) {
+    for (const auto& [stage, members] : stagePackages_) {
         const auto start = std::chrono::steady_clock::now();
-        bool ran = false;
-        for (auto& p : packages_) {
-            const auto stages = p->stages();
-            if (std::find(stages.begin(), stages.end(), stage) == stages.end()) continue;
-            p->run(stage, store_, t);
-            ran = true;
-        }
-        if (ran)
-            stageSeconds_[stageName(stage)] +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        for (Package<D>* p : members) p->run(stage, store_, t);
+        stageSeconds_[stageName(stage)] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
 }
 

@@ -36,6 +36,7 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace era {
@@ -85,6 +86,7 @@ private:
     EvolvedFields evolved_;
     std::unique_ptr<Integrator<D>> integrator_;
     std::vector<std::unique_ptr<Package<D>>> packages_;
+    std::vector<std::pair<Stage, std::vector<Package<D>*>>> stagePackages_;  ///< run order of evaluate()
     FunctionObjectList<D> functions_;
     bool ratesCurrent_ = false;   ///< the rate fields are the derivatives of the present state
     bool stateComplete_ = false;  ///< every derived field holds a value (read back, or evaluated)
