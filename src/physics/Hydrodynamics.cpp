@@ -44,6 +44,24 @@
 ///   Smoothing length: `smoothingLength constant` keeps the h of the initial fields;
 ///   `smoothingLength variable; eta 1.3;` sets h_i = eta (m_i/rho_i)^(1/D) after each density.
 ///
+///   Boundaries (`boundaries` of constant/sphProperties: walls, symmetry planes, periodic; see
+///   GhostBoundary) add ghost particles, neighbours j that carry their source's state.
+///
+///   2D axisymmetric (`geometry axisymmetric`, x = (r, z)): a particle's mass m_i is that of its
+///   ring, and the pair sums run in the r-z plane with the areal mass mu_j = m_j / (2 pi r_j)
+///   in place of m_j (the area-weighted form of Spheral's SPHHydroBaseRZ; Brookshaw 2003,
+///   ANZIAM J. 44E:C114). The pressure gradient has no hoop term; the divergence of the velocity
+///   gains v_r/r:
+///     rho_i    = sum_j mu_j W_ij                        (summation; mu_j/rho_j = area of j)
+///     drho_i/dt= rho_i sum_j (mu_j/rho_j) v_ij . grad_i W_ij - rho_i v_r,i / r_i
+///     dv_i/dt  = - sum_j mu_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+///     de_i/dt  =   sum_j mu_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij - (p_i/rho_i) v_r,i / r_i
+///   and h_i = eta (mu_i/rho_i)^(1/2). The axis r = 0 is a symmetry plane (mirror ghosts with
+///   r -> -r, v_r -> -v_r; a particle that crosses it is reflected). Near the axis 1/r uses
+///   max(r, h/4) (Spheral's safeInv(r, h/4)). Mass is exact; momentum along z and total energy
+///   are conserved to the order of the scheme, not to round-off (the pair weights m_i mu_j and
+///   m_j mu_i differ), and the tutorials report their drift.
+///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
 ///   {
@@ -66,12 +84,14 @@
 #include "kernels/Kernel.hpp"
 #include "materials/EquationOfState.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "physics/GhostParticles.hpp"
 #include "physics/Package.hpp"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace era {
 
@@ -86,9 +106,16 @@ public:
           kernelFunction_(KernelFunction::New(dict.getOrDefault<std::string>("kernel", "cubicSpline"),
                                               dict.where("kernel"))),
           kernel_(*kernelFunction_),
+          ghosts_(context.boundaries),
           maxCo_(context.maxCo) {
-        if (context.geometry == "axisymmetric")
-            throw Error("hydrodynamics: 2D axisymmetric geometry is not implemented yet", dict.where());
+        if (context.geometry == "axisymmetric") {
+            axisymmetric_ = true;
+            Dictionary axis;
+            axis.set("type", std::string("symmetryPlane"));
+            axis.set("point", Vector3(Vector3::Zero()));
+            axis.set("normal", Vector3(-1, 0, 0));
+            ghosts_.add(GhostBoundary<D>::New("axis", axis));
+        }
         const std::string density = dict.getWordOrDefault(
             "density", {"summation", "continuity", "generalised", "ownMassSummation"}, "summation");
         density_ = density == "summation"    ? DensityPolicy::summation
@@ -159,23 +186,27 @@ public:
 
     /// Re-sort along a space-filling curve every `resortInterval` steps of the global step index,
     /// so that a restarted run re-sorts at the same steps as an uninterrupted one (the order of
-    /// the particles, and so of every sum, is then the same: the restart is exact).
+    /// the particles, and so of every sum, is then the same: the restart is exact). Particles that
+    /// crossed a boundary are brought back first.
     void beginStep(ParticleStore<D>& store, long long stepIndex) override {
-        if (resortInterval_ <= 0 || stepIndex % resortInterval_ != 0) return;
-        const auto& x = store.vector("x");
-        const auto& h = store.scalar("h");
-        std::vector<std::pair<Index, Index>> ranges;
-        for (const auto& s : store.sets()) ranges.emplace_back(s.begin, s.end);
-        const Real hMax = h.empty() ? 1 : *std::max_element(h.begin(), h.end());
-        store.permute(NeighbourList<D>::spatialOrder(x, ranges, kernel_.support() * hMax));
-        list_.build(store.vector("x"), store.scalar("h"), kernel_.support(), store.size());
+        const bool moved = ghosts_.active() && ghosts_.enforce(store.vector("x"), store.vector("v")) > 0;
+        const bool resort = resortInterval_ > 0 && stepIndex % resortInterval_ == 0;
+        if (resort) {
+            const auto& x = store.vector("x");
+            const auto& h = store.scalar("h");
+            std::vector<std::pair<Index, Index>> ranges;
+            for (const auto& s : store.sets()) ranges.emplace_back(s.begin, s.end);
+            const Real hMax = h.empty() ? 1 : *std::max_element(h.begin(), h.end());
+            store.permute(NeighbourList<D>::spatialOrder(x, ranges, kernel_.support() * hMax));
+        }
+        if (moved || resort) buildNeighbours(store);
     }
 
     void run(Stage stage, ParticleStore<D>& store, double) override {
         switch (stage) {
             case Stage::neighbours:
-                if (list_.needsRebuild(store.vector("x"), store.scalar("h")))
-                    list_.build(store.vector("x"), store.scalar("h"), kernel_.support(), store.size());
+                if (list_.needsRebuild(positions(store), withGhosts(store.scalar("h"), hAll_, store.size())))
+                    buildNeighbours(store);
                 break;
             case Stage::density: density(store); break;
             case Stage::equationOfState:
@@ -232,27 +263,76 @@ private:
         return dt;
     }
 
-    /// Material (set) index of every particle, refreshed when the store changes size.
-    const std::vector<int>& setIndex(const ParticleStore<D>& store) {
-        if (static_cast<Index>(setIndex_.size()) != store.size()) {
-            setIndex_.assign(store.size(), 0);
-            for (std::size_t k = 0; k < store.sets().size(); ++k)
-                for (Index i = store.sets()[k].begin; i < store.sets()[k].end; ++i) setIndex_[i] = static_cast<int>(k);
-        }
-        return setIndex_;
+    /// Field values of the owned particles followed by the ghosts' (the store's own array when
+    /// the scene has no ghosts).
+    template <class T>
+    const std::vector<T>& withGhosts(const std::vector<T>& field, std::vector<T>& scratch, Index n) const {
+        if (!ghosts_.active()) return field;
+        ghosts_.extend(field, n, scratch);
+        return scratch;
     }
+    /// Positions with ghosts (refreshed from the owned particles).
+    const std::vector<Vector>& positions(const ParticleStore<D>& store) {
+        if (!ghosts_.active()) return store.vector("x");
+        ghosts_.extendPositions(store.vector("x"), store.size(), xAll_);
+        return xAll_;
+    }
+    const std::vector<Vector>& velocities(const ParticleStore<D>& store) {
+        if (!ghosts_.active()) return store.vector("v");
+        ghosts_.extendVelocities(store.vector("v"), store.size(), vAll_);
+        return vAll_;
+    }
+
+    /// Choose the ghosts (within the list's reach of the domain), then build the list over the
+    /// owned particles and the ghosts.
+    void buildNeighbours(const ParticleStore<D>& store) {
+        const Index n = store.size();
+        const auto& h = store.scalar("h");
+        if (ghosts_.active()) {
+            const Real hMax = n > 0 ? *std::max_element(h.begin(), h.begin() + n) : 0;
+            const Real reach = kernel_.support() * hMax * (1 + list_.settings().skinFraction);
+            ghosts_.build(store.vector("x"), n, reach);
+        }
+        list_.build(positions(store), withGhosts(h, hAll_, n), kernel_.support(), n);
+    }
+
+    /// Material (set) index of every particle (refreshed when the store changes size) and ghost.
+    const std::vector<int>& setIndex(const ParticleStore<D>& store) {
+        const Index n = store.size();
+        if (static_cast<Index>(setOwned_.size()) != n) {
+            setOwned_.assign(n, 0);
+            for (std::size_t k = 0; k < store.sets().size(); ++k)
+                for (Index i = store.sets()[k].begin; i < store.sets()[k].end; ++i) setOwned_[i] = static_cast<int>(k);
+        }
+        return withGhosts(setOwned_, setAll_, n);
+    }
+
+    /// The mass each neighbour contributes to the pair sums: m_j, or in r-z the areal mass
+    /// m_j / (2 pi max(|r_j|, h_j/4)) (ghosts included).
+    const std::vector<Real>& pairMasses(const ParticleStore<D>& store, const std::vector<Vector>& x,
+                                        const std::vector<Real>& h) {
+        const auto& mAll = withGhosts(store.scalar("m"), mAll_, store.size());
+        if (!axisymmetric_) return mAll;
+        const Index n = static_cast<Index>(x.size());
+        mu_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (Index j = 0; j < n; ++j) mu_[j] = mAll[j] / (2 * std::numbers::pi * radius(x[j], h[j]));
+        return mu_;
+    }
+    /// |r| bounded below by h/4 near the axis (r-z).
+    static Real radius(const Vector& x, Real h) { return std::max<Real>(std::abs(x[0]), 0.25 * h); }
 
     void density(ParticleStore<D>& store) {
         if (density_ == DensityPolicy::continuity) {
             updateSmoothingLength(store);
             return;  // the rate is computed with the forces
         }
-        const auto& x = store.vector("x");
-        const auto& m = store.scalar("m");
-        const auto& h = store.scalar("h");
-        auto& rho = store.scalar("rho");
-        const auto& set = setIndex(store);
         const Index n = store.size();
+        const auto& x = positions(store);
+        const auto& h = withGhosts(store.scalar("h"), hAll_, n);
+        const auto& m = pairMasses(store, x, h);
+        const auto& rho = withGhosts(store.scalar("rho"), rhoAll_, n);
+        const auto& set = setIndex(store);
         rhoNew_.resize(n);
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();
@@ -283,42 +363,47 @@ private:
             // part doubled (the denominator is bounded below by 1/2).
             rhoNew_[i] = similar / std::max<Real>(0.5, 1 - dissimilarVolume);
         }
-        rho.swap(rhoNew_);
+        store.scalar("rho").swap(rhoNew_);
         updateSmoothingLength(store);
     }
 
+    /// h_i = eta V_i^(1/D), V_i = m_i/rho_i (planar) or mu_i/rho_i (r-z: the area in the r-z plane).
     void updateSmoothingLength(ParticleStore<D>& store) {
         if (!variableH_) return;
+        const auto& x = store.vector("x");
         const auto& m = store.scalar("m");
         const auto& rho = store.scalar("rho");
         auto& h = store.scalar("h");
         const Index n = store.size();
 #pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) h[i] = eta_ * std::pow(m[i] / rho[i], 1.0 / D);
+        for (Index i = 0; i < n; ++i) {
+            const Real mass = axisymmetric_ ? m[i] / (2 * std::numbers::pi * radius(x[i], h[i])) : m[i];
+            h[i] = eta_ * std::pow(mass / rho[i], 1.0 / D);
+        }
     }
 
     void forces(ParticleStore<D>& store) {
-        const auto& x = store.vector("x");
-        const auto& v = store.vector("v");
-        const auto& m = store.scalar("m");
-        const auto& rho = store.scalar("rho");
-        const auto& p = store.scalar("p");
-        const auto& c = store.scalar("cs");
-        const auto& h = store.scalar("h");
+        const Index n = store.size();
+        const auto& x = positions(store);
+        const auto& v = velocities(store);
+        const auto& h = withGhosts(store.scalar("h"), hAll_, n);
+        const auto& m = pairMasses(store, x, h);
+        const auto& rho = withGhosts(store.scalar("rho"), rhoAll_, n);
+        const auto& p = withGhosts(store.scalar("p"), pAll_, n);
+        const auto& c = withGhosts(store.scalar("cs"), cAll_, n);
         auto& a = store.vector("dvdt");
         auto& dedt = store.scalar("dedt");
         auto& vsig = store.scalar("vsig");
         Real* drhodt = density_ == DensityPolicy::continuity ? store.scalar("drhodt").data() : nullptr;
         const auto& set = setIndex(store);
-        const Index n = store.size();
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();
         const Real support = kernel_.support();
 
         const Real* balsara = nullptr;
         if (balsara_) {
-            balsaraSwitch(store);
-            balsara = store.scalar("balsara").data();
+            balsaraSwitch(store, x, v, m, rho, h, c);
+            balsara = withGhosts(store.scalar("balsara"), balsaraAll_, n).data();
         }
 
 #pragma omp parallel for schedule(static)
@@ -354,6 +439,12 @@ private:
                 dei += m[j] * (compatibleEnergy_ ? (termI + 0.5 * Pi) : 0.5 * (termI + termJ + Pi)) * work;
                 drhoi += m[j] / rho[j] * work;
             }
+            if (axisymmetric_) {
+                // the hoop part of div v: v_r / r
+                const Real hoop = v[i][0] / radius(x[i], h[i]);
+                dei -= p[i] / rho[i] * hoop;
+                drhoi -= hoop;
+            }
             a[i] += ai;
             dedt[i] += dei;
             if (drhodt) drhodt[i] += rho[i] * drhoi;
@@ -361,13 +452,10 @@ private:
         }
     }
 
-    void balsaraSwitch(ParticleStore<D>& store) {
-        const auto& x = store.vector("x");
-        const auto& v = store.vector("v");
-        const auto& m = store.scalar("m");
-        const auto& rho = store.scalar("rho");
-        const auto& h = store.scalar("h");
-        const auto& c = store.scalar("cs");
+    /// Balsara (1995) switch from the SPH divergence and curl of v (r-z: div v gains v_r/r).
+    void balsaraSwitch(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
+                       const std::vector<Real>& m, const std::vector<Real>& rho, const std::vector<Real>& h,
+                       const std::vector<Real>& c) {
         auto& f = store.scalar("balsara");
         const Index n = store.size();
         const auto& offsets = list_.offsets();
@@ -386,7 +474,9 @@ private:
                 div += m[j] * vji.dot(gradW);
                 curl += m[j] * toVector3<D>(vji).cross(toVector3<D>(gradW));
             }
-            div = std::abs(div / rho[i]);
+            div /= rho[i];
+            if (axisymmetric_) div += v[i][0] / radius(x[i], h[i]);
+            div = std::abs(div);
             const Real curlNorm = curl.norm() / rho[i];
             f[i] = div / (div + curlNorm + 1e-4 * c[i] / h[i] + small);
         }
@@ -395,6 +485,8 @@ private:
     std::unique_ptr<KernelFunction> kernelFunction_;
     Kernel<D> kernel_;
     NeighbourList<D> list_;
+    GhostParticles<D> ghosts_;
+    bool axisymmetric_ = false;
     DensityPolicy density_ = DensityPolicy::summation;
     Real xi_ = 0.2;
     bool variableH_ = false;
@@ -407,8 +499,11 @@ private:
     const Dictionary* materials_ = nullptr;
     std::vector<std::unique_ptr<EquationOfState>> eos_;
     std::vector<Real> alpha_, beta_;
-    std::vector<int> setIndex_;
+    std::vector<int> setOwned_, setAll_;
     std::vector<Real> rhoNew_;
+    // fields with ghosts, refreshed by each stage that reads them
+    std::vector<Vector> xAll_, vAll_;
+    std::vector<Real> hAll_, mAll_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_;
 };
 
 ERA_REGISTER_DIMS(Package, Hydrodynamics, "hydrodynamics")

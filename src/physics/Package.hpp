@@ -38,6 +38,7 @@ struct PackageContext {
     std::string geometry;                  ///< "planar" or "axisymmetric" for 2D; empty otherwise
     double maxCo = 0.3;                    ///< Courant number (controlDict maxCo)
     const Dictionary* materials = nullptr; ///< constant/materialProperties, if the case has one
+    const Dictionary* boundaries = nullptr; ///< `boundaries` of constant/sphProperties, if any
 };
 
 template <int D>

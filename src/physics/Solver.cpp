@@ -120,7 +120,11 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
 
     PackageContext context{case_.startInfo.geometry, time_.maxCo(),
                            fs::exists(case_.layout.constant("materialProperties")) ? &case_.materialProperties
-                                                                                   : nullptr};
+                                                                                   : nullptr,
+                           case_.sphProperties.findDict("boundaries")};
+    if (case_.sphProperties.found("boundaries") && !context.boundaries)
+        throw Error("'boundaries' must be a dictionary of boundaries: boundaries { left { type wall; ... } }",
+                    case_.sphProperties.where("boundaries"));
     if (const Dictionary* packages = case_.sphProperties.findDict("packages")) {
         for (const auto& key : packages->dictKeys()) {
             packages_.push_back(Package<D>::New(key, packages->subDict(key), context));

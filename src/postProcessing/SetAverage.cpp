@@ -2,6 +2,7 @@
 #include "postProcessing/SetAverage.hpp"
 
 #include "core/Error.hpp"
+#include "postProcessing/BlockSum.hpp"
 #include "postProcessing/NumberFormat.hpp"
 
 #include <algorithm>
@@ -54,29 +55,16 @@ std::vector<Real> SetAverage<D>::average(const ParticleStore<D>& store, const Pa
     const std::size_t nc = scalars.size() + D * vectors.size();  // weighted-sum columns
     const std::size_t stride = nc + 1;                            // + sum(m)
 
-    // Fixed blocks summed in order: the same rounding whatever the thread count.
-    constexpr Index block = 4096;
+    const std::vector<Real> total = blockSums(set.begin, set.end, stride, [&](Index i, Real* s) {
+        const auto k = static_cast<std::size_t>(i);
+        const Real mi = m[k];
+        std::size_t c = 0;
+        for (auto* f : scalars) s[c++] += mi * (*f)[k];
+        for (auto* f : vectors)
+            for (int d = 0; d < D; ++d) s[c++] += mi * (*f)[k][d];
+        s[nc] += mi;
+    });
     const Index n = set.size();
-    const Index nBlocks = (n + block - 1) / block;
-    std::vector<Real> partial(static_cast<std::size_t>(nBlocks) * stride, 0.0);
-#pragma omp parallel for schedule(static) if (nBlocks > 1)
-    for (Index b = 0; b < nBlocks; ++b) {
-        Real* s = &partial[static_cast<std::size_t>(b) * stride];
-        const Index i0 = set.begin + b * block;
-        const Index i1 = std::min(set.end, i0 + block);
-        for (Index i = i0; i < i1; ++i) {
-            const auto k = static_cast<std::size_t>(i);
-            const Real mi = m[k];
-            std::size_t c = 0;
-            for (auto* f : scalars) s[c++] += mi * (*f)[k];
-            for (auto* f : vectors)
-                for (int d = 0; d < D; ++d) s[c++] += mi * (*f)[k][d];
-            s[nc] += mi;
-        }
-    }
-    std::vector<Real> total(stride, 0.0);
-    for (Index b = 0; b < nBlocks; ++b)
-        for (std::size_t c = 0; c < stride; ++c) total[c] += partial[static_cast<std::size_t>(b) * stride + c];
 
     const Real mass = total[nc];
     const Real inv = mass != 0 ? 1 / mass : std::numeric_limits<Real>::quiet_NaN();
