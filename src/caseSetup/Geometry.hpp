@@ -36,7 +36,8 @@
 ///                { points (...); extrude (zmin zmax); }      3D prism (not 1D)
 ///     union      { shapes { a {type ..;} b {type ..;} } }    inside any
 ///     difference { shapes { a {type ..;} b {..} c {..} } }   inside a and none of the others
-///   The shapes of union and difference are a sub-dictionary of named shapes (in order); the
+///     intersection { shapes { a {type ..;} b {..} } }        inside all
+///   The shapes of union, difference and intersection are a sub-dictionary of named shapes (in order); the
 ///   OpenFOAM list form `shapes ( {type ..;} {type ..;} );` is accepted too (ShapeList.hpp).
 
 #include "core/Dictionary.hpp"

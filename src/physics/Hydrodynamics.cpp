@@ -48,19 +48,13 @@
 ///   GhostBoundary) add ghost particles, neighbours j that carry their source's state.
 ///
 ///   2D axisymmetric (`geometry axisymmetric`, x = (r, z)): a particle's mass m_i is that of its
-///   ring, and the pair sums run in the r-z plane with the areal mass mu_j = m_j / (2 pi r_j)
-///   in place of m_j (the area-weighted form of Spheral's SPHHydroBaseRZ; Brookshaw 2003,
-///   ANZIAM J. 44E:C114). The pressure gradient has no hoop term; the divergence of the velocity
-///   gains v_r/r:
-///     rho_i    = sum_j mu_j W_ij                        (summation; mu_j/rho_j = area of j)
-///     drho_i/dt= rho_i sum_j (mu_j/rho_j) v_ij . grad_i W_ij - rho_i v_r,i / r_i
-///     dv_i/dt  = - sum_j mu_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
-///     de_i/dt  =   sum_j mu_j (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij - (p_i/rho_i) v_r,i / r_i
-///   and h_i = eta (mu_i/rho_i)^(1/2). The axis r = 0 is a symmetry plane (mirror ghosts with
-///   r -> -r, v_r -> -v_r; a particle that crosses it is reflected). Near the axis 1/r uses
-///   max(r, h/4) (Spheral's safeInv(r, h/4)). Mass is exact; momentum along z and total energy
-///   are conserved to the order of the scheme, not to round-off (the pair weights m_i mu_j and
-///   m_j mu_i differ), and the tutorials report their drift.
+///   ring. The density is summed in the r-z plane with the areal masses mu_j = m_j / (2 pi r_j)
+///   (area-weighted, as Spheral's SPHHydroBaseRZ), rho_i = sum_j mu_j W_ij, accurate up to the
+///   axis with the mirror ghosts there; momentum and energy are the Euler-Lagrange equations of
+///   that density (pairForces below), which carry the hoop terms and conserve total energy and
+///   axial momentum like the planar forms. Continuity adds -rho_i v_r,i / r_i. h_i = eta
+///   (mu_i/rho_i)^(1/2). The axis r = 0 is a symmetry plane (r -> -r, v_r -> -v_r; a particle that
+///   crosses it is reflected); near it 1/r uses max(r, h/4) (Spheral's safeInv(r, h/4)).
 ///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
@@ -389,8 +383,34 @@ private:
         const auto& h = withGhosts(store.scalar("h"), hAll_, n);
         const auto& m = pairMasses(store, x, h);
         const auto& rho = withGhosts(store.scalar("rho"), rhoAll_, n);
-        const auto& p = withGhosts(store.scalar("p"), pAll_, n);
         const auto& c = withGhosts(store.scalar("cs"), cAll_, n);
+        const Real* balsara = nullptr;
+        if (balsara_) {
+            balsaraSwitch(store, x, v, m, rho, h, c);
+            balsara = withGhosts(store.scalar("balsara"), balsaraAll_, n).data();
+        }
+        if (axisymmetric_)
+            pairForces<true>(store, x, v, h, m, rho, c, balsara);
+        else
+            pairForces<false>(store, x, v, h, m, rho, c, balsara);
+    }
+
+    /// The momentum, energy (and continuity) pair sums. In r-z (RZ true) they are those of the
+    /// Lagrangian L = sum_i m_i (v_i^2/2 - e_i(rho_i)) with rho_i = sum_j mu_j W_ij (Omang, Borve
+    /// & Trulsen 2006, J. Comput. Phys. 213:391, applied to the area-weighted density): with
+    /// P_k = p_k/rho_k^2 and the ring-to-areal weights mu_j = m_j/(2 pi r_j), m_j/(2 pi r_i),
+    ///   dv_i/dt = - sum_j [mu_j P_i + m_j/(2 pi r_i) P_j] grad_i W_ij
+    ///             + e_r / (2 pi r_i^2) sum_k m_k P_k W_ik(h_k)                     (hoop, self included)
+    ///   de_i/dt =   sum_j mu_j P_i v_ij . grad_i W_ij - P_i sum_k mu_k (v_r/r)_k W_ik(h_i)
+    /// so the hoop force's work is exactly the hoop term of the internal energy, and the pair
+    /// forces are equal and opposite: total energy and axial momentum are conserved as in planar
+    /// geometry. The viscosity pair term takes the mean weight (mu_j + m_j/(2 pi r_i))/2.
+    template <bool RZ>
+    void pairForces(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
+                    const std::vector<Real>& h, const std::vector<Real>& mu, const std::vector<Real>& rho,
+                    const std::vector<Real>& c, const Real* balsara) {
+        const Index n = store.size();
+        const auto& p = withGhosts(store.scalar("p"), pAll_, n);
         auto& a = store.vector("dvdt");
         auto& dedt = store.scalar("dedt");
         auto& vsig = store.scalar("vsig");
@@ -399,17 +419,28 @@ private:
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();
         const Real support = kernel_.support();
-
-        const Real* balsara = nullptr;
-        if (balsara_) {
-            balsaraSwitch(store, x, v, m, rho, h, c);
-            balsara = withGhosts(store.scalar("balsara"), balsaraAll_, n).data();
+        // r-z: ring masses and the hoop strain rate (v_r/r)_k, the same for a ghost across the
+        // axis as for its source (both signs flip)
+        const std::vector<Real>* ringMass = nullptr;
+        const std::vector<Real>* hoopRate = nullptr;
+        if constexpr (RZ) {
+            ringMass = &withGhosts(store.scalar("m"), mAll_, n);
+            hoopRate_.resize(n);
+            for (Index i = 0; i < n; ++i) hoopRate_[i] = v[i][0] / radius(x[i], h[i]);
+            hoopRate = &withGhosts(hoopRate_, hoopRateAll_, n);
         }
 
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
             const Real pi = p[i] / (rho[i] * rho[i]);
             const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
+            Real toAreal = 0;  // r-z: 1/(2 pi r_i), turns a ring mass into i's areal weight
+            Real hoopForce = 0, hoopWork = 0;
+            if constexpr (RZ) {
+                toAreal = 1 / (2 * std::numbers::pi * radius(x[i], h[i]));
+                hoopForce = (*ringMass)[i] * pi * kernel_.W0(h[i]);
+                hoopWork = mu[i] * (*hoopRate)[i] * kernel_.W0(h[i]);
+            }
             Vector ai = Vector::Zero();
             Real dei = 0, drhoi = 0, muMax = 0;
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
@@ -424,26 +455,35 @@ private:
                 const Real vdotx = vij.dot(xij);
                 Real Pi = 0;
                 if (vdotx < 0) {
-                    const Real mu = hij * vdotx / (r * r + 0.01 * hij * hij);
+                    const Real muij = hij * vdotx / (r * r + 0.01 * hij * hij);
                     const Real alpha = 0.5 * (alphaI + alpha_[set[j]]);
                     const Real beta = 0.5 * (betaI + beta_[set[j]]);
-                    Pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho[i] + rho[j]));
+                    Pi = (-alpha * 0.5 * (c[i] + c[j]) * muij + beta * muij * muij) / (0.5 * (rho[i] + rho[j]));
                     if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
-                    muMax = std::max(muMax, -mu);
+                    muMax = std::max(muMax, -muij);
                 }
                 // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
                 const Real termI = interfaceForm_ ? p[i] / (rho[i] * rho[j]) : pi;
                 const Real termJ = interfaceForm_ ? p[j] / (rho[i] * rho[j]) : p[j] / (rho[j] * rho[j]);
-                ai -= m[j] * (termI + termJ + Pi) * gradW;
+                // the weights of i's and j's terms: m_j, m_j (planar); mu_j, m_j/(2 pi r_i) (r-z)
+                const Real weightI = mu[j];
+                const Real weightJ = RZ ? (*ringMass)[j] * toAreal : mu[j];
+                const Real weightPi = 0.5 * (weightI + weightJ);
+                ai -= (weightI * termI + weightJ * termJ + weightPi * Pi) * gradW;
                 const Real work = vij.dot(gradW);
-                dei += m[j] * (compatibleEnergy_ ? (termI + 0.5 * Pi) : 0.5 * (termI + termJ + Pi)) * work;
-                drhoi += m[j] / rho[j] * work;
+                dei += (compatibleEnergy_ ? weightI * termI + 0.5 * weightPi * Pi
+                                          : 0.5 * (weightI * termI + weightJ * termJ + weightPi * Pi)) *
+                       work;
+                drhoi += mu[j] / rho[j] * work;
+                if constexpr (RZ) {
+                    hoopForce += (*ringMass)[j] * p[j] / (rho[j] * rho[j]) * kernel_.W(r, h[j]);
+                    hoopWork += mu[j] * (*hoopRate)[j] * kernel_.W(r, h[i]);
+                }
             }
-            if (axisymmetric_) {
-                // the hoop part of div v: v_r / r
-                const Real hoop = v[i][0] / radius(x[i], h[i]);
-                dei -= p[i] / rho[i] * hoop;
-                drhoi -= hoop;
+            if constexpr (RZ) {
+                ai[0] += hoopForce * toAreal / radius(x[i], h[i]);
+                dei -= pi * hoopWork;
+                drhoi -= (*hoopRate)[i];
             }
             a[i] += ai;
             dedt[i] += dei;
@@ -503,7 +543,7 @@ private:
     std::vector<Real> rhoNew_;
     // fields with ghosts, refreshed by each stage that reads them
     std::vector<Vector> xAll_, vAll_;
-    std::vector<Real> hAll_, mAll_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_;
+    std::vector<Real> hAll_, mAll_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_, hoopRate_, hoopRateAll_;
 };
 
 ERA_REGISTER_DIMS(Package, Hydrodynamics, "hydrodynamics")

@@ -283,6 +283,20 @@ TEST(Composite, UnionAndDifference) {
     expectError([] { shape("type union; shapes { a { type cone; } }", 3); }, "shapes/a/type", {"cone"});
 }
 
+// The half of a disc with r >= 0 (an axisymmetric case's sphere): inside both, bounds clipped.
+TEST(Composite, Intersection) {
+    auto h = shape(R"(type intersection;
+        shapes { ball { type sphere; centre (0 0 0); radius 1; } positive { type box; min (0 -2 0); max (2 2 0); } })",
+                   2);
+    EXPECT_TRUE(h->inside(V(0.5, 0.5)));
+    EXPECT_FALSE(h->inside(V(-0.1, 0)));       // in the ball, not the box
+    EXPECT_FALSE(h->inside(V(1.5, 0)));        // in the box, not the ball
+    EXPECT_EQ(h->bounds().min, V(0, -1));
+    EXPECT_EQ(h->bounds().max, V(1, 1));
+    expectError([] { shape("type intersection; shapes { a { type box; min (0 0 0); max (1 1 1); } }", 3); }, "shapes",
+                {"at least 2"});
+}
+
 // ---- transform ---------------------------------------------------------------------------------
 
 TEST(Transform, RotateThenTranslate) {
