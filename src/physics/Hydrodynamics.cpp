@@ -48,11 +48,12 @@
 ///   GhostBoundary) add ghost particles, neighbours j that carry their source's state.
 ///
 ///   2D axisymmetric (`geometry axisymmetric`, x = (r, z)): a particle's mass m_i is that of its
-///   ring. The density is summed in the r-z plane with the areal masses mu_j = m_j / (2 pi r_j)
-///   (area-weighted, as Spheral's SPHHydroBaseRZ), rho_i = sum_j mu_j W_ij, accurate up to the
-///   axis with the mirror ghosts there; momentum and energy are the Euler-Lagrange equations of
-///   that density (pairForces below), which carry the hoop terms and conserve total energy and
-///   axial momentum like the planar forms. Continuity adds -rho_i v_r,i / r_i. h_i = eta
+///   ring. The pair sums run in the r-z plane with the areal mass mu_j = m_j / (2 pi r_j) in place
+///   of m_j (area-weighted, as Spheral's SPHHydroBaseRZ): rho_i = sum_j mu_j W_ij, accurate up to
+///   the axis with the mirror ghosts there; the pressure force as in planar geometry (a pressure
+///   gradient has no hoop term, and a uniform pressure exerts no force up to the axis);
+///   continuity with -rho_i v_r,i / r_i; and an energy equation that takes exactly the work of the
+///   pair forces, which brings the hoop work with it (pairForces below). h_i = eta
 ///   (mu_i/rho_i)^(1/2). The axis r = 0 is a symmetry plane (r -> -r, v_r -> -v_r; a particle that
 ///   crosses it is reflected); near it 1/r uses max(r, h/4) (Spheral's safeInv(r, h/4)).
 ///
@@ -302,16 +303,28 @@ private:
     }
 
     /// The mass each neighbour contributes to the pair sums: m_j, or in r-z the areal mass
-    /// m_j / (2 pi max(|r_j|, h_j/4)) (ghosts included).
+    /// mu_j = m_j / (2 pi max(|r_j|, h_j/4)), a ghost's that of its source (an image of the
+    /// areal element: across the axis it is the same ring).
     const std::vector<Real>& pairMasses(const ParticleStore<D>& store, const std::vector<Vector>& x,
                                         const std::vector<Real>& h) {
-        const auto& mAll = withGhosts(store.scalar("m"), mAll_, store.size());
-        if (!axisymmetric_) return mAll;
-        const Index n = static_cast<Index>(x.size());
-        mu_.resize(n);
+        const Index n = store.size();
+        if (!axisymmetric_) return withGhosts(store.scalar("m"), mAll_, n);
+        const auto& m = store.scalar("m");
+        muOwned_.resize(n);
 #pragma omp parallel for schedule(static)
-        for (Index j = 0; j < n; ++j) mu_[j] = mAll[j] / (2 * std::numbers::pi * radius(x[j], h[j]));
-        return mu_;
+        for (Index j = 0; j < n; ++j) muOwned_[j] = m[j] / (2 * std::numbers::pi * radius(x[j], h[j]));
+        return withGhosts(muOwned_, mu_, n);
+    }
+    /// r-z: the ring masses, a ghost's 2 pi |r| times its areal mass (its source's ring mass across
+    /// the axis or along z).
+    const std::vector<Real>& ringMasses(const ParticleStore<D>& store, const std::vector<Vector>& x,
+                                        const std::vector<Real>& h, const std::vector<Real>& mu) {
+        const Index n = store.size();
+        const auto& ring = withGhosts(store.scalar("m"), mAll_, n);
+        if (!ghosts_.active()) return ring;
+        for (Index g = n; g < static_cast<Index>(x.size()); ++g)
+            mAll_[g] = 2 * std::numbers::pi * radius(x[g], h[g]) * mu[g];
+        return mAll_;
     }
     /// |r| bounded below by h/4 near the axis (r-z).
     static Real radius(const Vector& x, Real h) { return std::max<Real>(std::abs(x[0]), 0.25 * h); }
@@ -395,16 +408,18 @@ private:
             pairForces<false>(store, x, v, h, m, rho, c, balsara);
     }
 
-    /// The momentum, energy (and continuity) pair sums. In r-z (RZ true) they are those of the
-    /// Lagrangian L = sum_i m_i (v_i^2/2 - e_i(rho_i)) with rho_i = sum_j mu_j W_ij (Omang, Borve
-    /// & Trulsen 2006, J. Comput. Phys. 213:391, applied to the area-weighted density): with
-    /// P_k = p_k/rho_k^2 and the ring-to-areal weights mu_j = m_j/(2 pi r_j), m_j/(2 pi r_i),
-    ///   dv_i/dt = - sum_j [mu_j P_i + m_j/(2 pi r_i) P_j] grad_i W_ij
-    ///             + e_r / (2 pi r_i^2) sum_k m_k P_k W_ik(h_k)                     (hoop, self included)
-    ///   de_i/dt =   sum_j mu_j P_i v_ij . grad_i W_ij - P_i sum_k mu_k (v_r/r)_k W_ik(h_i)
-    /// so the hoop force's work is exactly the hoop term of the internal energy, and the pair
-    /// forces are equal and opposite: total energy and axial momentum are conserved as in planar
-    /// geometry. The viscosity pair term takes the mean weight (mu_j + m_j/(2 pi r_i))/2.
+    /// The momentum, energy (and continuity) pair sums. In r-z (RZ true) the pressure force of
+    /// the pair (i, j), P_ij = (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij, has the areal weight of
+    /// the neighbour (m_i mu_j P_ij on i, -m_j mu_i P_ij on j: a uniform pressure exerts no force,
+    /// up to the axis), the viscous force the mean weight c_ij = (m_i mu_j + m_j mu_i)/2 on both
+    /// (equal and opposite), and the internal energy takes exactly the work of both (a compatible
+    /// partition, Owen 2014, J. Comput. Phys. 258:453): with d_ij = m_i mu_j - m_j mu_i,
+    ///     m_i de_i/dt = sum_j c_ij (p_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij
+    ///                 + d_ij/4 (v_i + v_j) . P_ij
+    /// (`energy symmetric`: c_ij (P_ij/2 + Pi_ij/2 grad W) . v_ij for the first term). The second
+    /// term carries the hoop work -(p_i/rho_i) v_r,i/r_i to leading order. Total energy is
+    /// conserved as in planar geometry, the axial momentum to the order of the scheme (d_ij).
+    /// Planar: mu_j = m_j, c_ij = m_i m_j, d_ij = 0, the standard forms.
     template <bool RZ>
     void pairForces(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
                     const std::vector<Real>& h, const std::vector<Real>& mu, const std::vector<Real>& rho,
@@ -419,28 +434,14 @@ private:
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();
         const Real support = kernel_.support();
-        // r-z: ring masses and the hoop strain rate (v_r/r)_k, the same for a ghost across the
-        // axis as for its source (both signs flip)
-        const std::vector<Real>* ringMass = nullptr;
-        const std::vector<Real>* hoopRate = nullptr;
-        if constexpr (RZ) {
-            ringMass = &withGhosts(store.scalar("m"), mAll_, n);
-            hoopRate_.resize(n);
-            for (Index i = 0; i < n; ++i) hoopRate_[i] = v[i][0] / radius(x[i], h[i]);
-            hoopRate = &withGhosts(hoopRate_, hoopRateAll_, n);
-        }
+        const std::vector<Real>* ringMass = RZ ? &ringMasses(store, x, h, mu) : nullptr;
 
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
             const Real pi = p[i] / (rho[i] * rho[i]);
             const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
-            Real toAreal = 0;  // r-z: 1/(2 pi r_i), turns a ring mass into i's areal weight
-            Real hoopForce = 0, hoopWork = 0;
-            if constexpr (RZ) {
-                toAreal = 1 / (2 * std::numbers::pi * radius(x[i], h[i]));
-                hoopForce = (*ringMass)[i] * pi * kernel_.W0(h[i]);
-                hoopWork = mu[i] * (*hoopRate)[i] * kernel_.W0(h[i]);
-            }
+            // r-z: 1/(2 pi r_i) turns a ring mass into i's areal weight: m_j mu_i / m_i = m_j / (2 pi r_i)
+            const Real toAreal = RZ ? 1 / (2 * std::numbers::pi * radius(x[i], h[i])) : 0;
             Vector ai = Vector::Zero();
             Real dei = 0, drhoi = 0, muMax = 0;
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
@@ -465,26 +466,16 @@ private:
                 // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
                 const Real termI = interfaceForm_ ? p[i] / (rho[i] * rho[j]) : pi;
                 const Real termJ = interfaceForm_ ? p[j] / (rho[i] * rho[j]) : p[j] / (rho[j] * rho[j]);
-                // the weights of i's and j's terms: m_j, m_j (planar); mu_j, m_j/(2 pi r_i) (r-z)
-                const Real weightI = mu[j];
-                const Real weightJ = RZ ? (*ringMass)[j] * toAreal : mu[j];
-                const Real weightPi = 0.5 * (weightI + weightJ);
-                ai -= (weightI * termI + weightJ * termJ + weightPi * Pi) * gradW;
+                // c_ij / m_i: m_j (planar), (mu_j + m_j/(2 pi r_i))/2 (r-z)
+                const Real shared = RZ ? 0.5 * (mu[j] + (*ringMass)[j] * toAreal) : mu[j];
+                ai -= (mu[j] * (termI + termJ) + shared * Pi) * gradW;
                 const Real work = vij.dot(gradW);
-                dei += (compatibleEnergy_ ? weightI * termI + 0.5 * weightPi * Pi
-                                          : 0.5 * (weightI * termI + weightJ * termJ + weightPi * Pi)) *
-                       work;
+                dei += shared * (compatibleEnergy_ ? termI + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
+                if constexpr (RZ)
+                    dei += 0.25 * (mu[j] - (*ringMass)[j] * toAreal) * (termI + termJ) * (v[i] + v[j]).dot(gradW);
                 drhoi += mu[j] / rho[j] * work;
-                if constexpr (RZ) {
-                    hoopForce += (*ringMass)[j] * p[j] / (rho[j] * rho[j]) * kernel_.W(r, h[j]);
-                    hoopWork += mu[j] * (*hoopRate)[j] * kernel_.W(r, h[i]);
-                }
             }
-            if constexpr (RZ) {
-                ai[0] += hoopForce * toAreal / radius(x[i], h[i]);
-                dei -= pi * hoopWork;
-                drhoi -= (*hoopRate)[i];
-            }
+            if constexpr (RZ) drhoi -= v[i][0] / radius(x[i], h[i]);  // the hoop part of div v
             a[i] += ai;
             dedt[i] += dei;
             if (drhodt) drhodt[i] += rho[i] * drhoi;
@@ -543,7 +534,7 @@ private:
     std::vector<Real> rhoNew_;
     // fields with ghosts, refreshed by each stage that reads them
     std::vector<Vector> xAll_, vAll_;
-    std::vector<Real> hAll_, mAll_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_, hoopRate_, hoopRateAll_;
+    std::vector<Real> hAll_, mAll_, muOwned_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_;
 };
 
 ERA_REGISTER_DIMS(Package, Hydrodynamics, "hydrodynamics")
