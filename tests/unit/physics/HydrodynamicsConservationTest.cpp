@@ -112,6 +112,18 @@ TEST(HydrodynamicsConservation, periodicBoxConservesEnergyAndMomentumInEveryDime
     }
 }
 
+// Free surfaces need nothing: a block with no boundaries conserves energy and momentum exactly.
+TEST(HydrodynamicsConservation, freeSurfacesConserveEnergyAndMomentum) {
+    const auto r1 = rates<1>(compatible, "", "");
+    const auto r2 = rates<2>(compatible, "", "planar");
+    const auto r3 = rates<3>(compatible, "", "");
+    EXPECT_LT(std::abs(r1.energyRate), 1e-13 * r1.energyScale);
+    EXPECT_LT(std::abs(r2.energyRate), 1e-13 * r2.energyScale);
+    EXPECT_LT(std::abs(r3.energyRate), 1e-13 * r3.energyScale);
+    for (int d = 0; d < 2; ++d) EXPECT_LT(std::abs(r2.momentumRate[d]), 1e-13 * r2.momentumScale[d]);
+    for (int d = 0; d < 3; ++d) EXPECT_LT(std::abs(r3.momentumRate[d]), 1e-13 * r3.momentumScale[d]);
+}
+
 // Stationary slip walls and symmetry planes do no work: energy is conserved with them too.
 // A no-slip wall is not a mirror of the state (its ghosts move against their sources): the ghosts'
 // share of the viscous heating at the wall is not the gas's, so energy is not conserved there.
