@@ -37,7 +37,25 @@ k = max(i for i in range(len(means)) if means[i] > 10.0)
 shock = centres[k] + (means[k] - 10.0) / (means[k] - means[k + 1]) * 0.005
 centre = rho[r < 0.025].mean()
 
+def table(path):
+    header, rows = None, []
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("# Time"):
+                header = line[1:].split()
+            elif not line.startswith("#") and line.strip():
+                rows.append(dict(zip(header, (float(w) for w in line.split()))))
+    return rows
+
+
+totals = table(os.path.join(case, "postProcessing", "totals", "0", "conservation.dat"))
+first, last = totals[0], totals[-1]
+momentum = max(abs(last["momentum_x"]), abs(last["momentum_y"]))
+
 checks = [
+    (last["mass"] == first["mass"], f"mass {last['mass']!r} (initially {first['mass']!r}, exact)"),
+    (abs(last["dE/E0"]) < 2e-4, f"energy change dE/E0 = {last['dE/E0']:+.2e} (measured +1.5e-4; fails beyond 2e-4)"),
+    (momentum < 1e-13, f"|P| = {momentum:.1e} (exact 0 against M u0 = 3.1; fails beyond 1e-13)"),
     (abs(time_value - t) < 1e-9, f"last output at t = {time_value}"),
     (abs(plateau / rho2 - 1) < 0.03, f"plateau density {plateau:.3f} in 0.05 < r < 0.15 (exact 16; error "
                                       f"{100 * (plateau / rho2 - 1):+.2f} %, fails beyond 3 %)"),

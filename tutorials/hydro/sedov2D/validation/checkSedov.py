@@ -5,7 +5,7 @@ the azimuthally averaged density crosses 3.5, half-way between rho0 = 1 and the 
 scanning inward) against R = xi0 (E t^2/rho0)^(1/4), and the peak of the averaged density
 against 6. Exits non-zero past the thresholds.
 
-Measured (README.md): shock radius +0.87 %, peak averaged density 4.53 (SPH smooths the
+Measured (README.md): shock radius +0.90 %, peak averaged density 4.47 (SPH smooths the
 thin shell over its kernel: -25 %). Thresholds: the issue's 2 % on the radius; peak above 4.2.
 """
 import glob
@@ -38,7 +38,25 @@ centres = edges + width / 2
 k = max(i for i in range(len(means)) if means[i] > 3.5)
 shock = centres[k] + (means[k] - 3.5) / (means[k] - means[k + 1]) * width
 peak = means.max()
+def table(path):
+    header, rows = None, []
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("# Time"):
+                header = line[1:].split()
+            elif not line.startswith("#") and line.strip():
+                rows.append(dict(zip(header, (float(w) for w in line.split()))))
+    return rows
+
+
+totals = table(os.path.join(case, "postProcessing", "totals", "0", "conservation.dat"))
+first, last = totals[0], totals[-1]
+momentum = max(abs(last["momentum_x"]), abs(last["momentum_y"]))
+
 checks = [
+    (last["mass"] == first["mass"], f"mass {last['mass']!r} (initially {first['mass']!r}, exact)"),
+    (abs(last["dE/E0"]) < 2e-4, f"energy change dE/E0 = {last['dE/E0']:+.2e} (measured -1.3e-4; fails beyond 2e-4)"),
+    (momentum < 1e-13, f"|P| = {momentum:.1e} (exact 0 against sqrt(2 M E) = 1.4; fails beyond 1e-13)"),
     (abs(time_value - t) < 1e-9, f"last output at t = {time_value}"),
     (abs(shock / R - 1) < 0.02, f"shock radius {shock:.4f} (exact {R:.4f}; error {100 * (shock / R - 1):+.2f} %, "
                                  f"fails beyond 2 %)"),
