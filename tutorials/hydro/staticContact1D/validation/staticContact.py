@@ -43,6 +43,12 @@ MEASURED = {
 }
 
 
+# |dE/E0| of every variant at t = 0.05 (measured: up to 4.6e-4, the standard form at ratio 100 with
+# continuity, generalised and own-mass summation; 2.2e-6 or less otherwise); mass must be exact and
+# the momentum zero to round-off (free ends exert no force)
+ENERGY_DRIFT = 6e-4
+
+
 def replace(path, pattern, new):
     with open(path) as f:
         text = f.read()
@@ -66,7 +72,20 @@ def read_sets(run):
     return out
 
 
-results = {}
+def totals(run):
+    """Mass change, |P| / (M c) and dE/E0 at the last row of the conservation function object."""
+    header, rows = None, []
+    with open(os.path.join(run, "postProcessing", "totals", "0", "conservation.dat")) as f:
+        for line in f:
+            if line.startswith("# Time"):
+                header = line[1:].split()
+            elif not line.startswith("#") and line.strip():
+                rows.append(dict(zip(header, (float(w) for w in line.split()))))
+    first, last = rows[0], rows[-1]
+    return (last["mass"] - first["mass"], abs(last["momentum_x"]) / (last["mass"] * np.sqrt(1.4)), last["dE/E0"])
+
+
+results, conservation = {}, {}
 runs = os.path.join(case, "validation", "runs")
 shutil.rmtree(runs, ignore_errors=True)
 for ratio in ratios:
@@ -93,13 +112,16 @@ for ratio in ratios:
         blip = np.abs(p[sel] - 1.0).max()
         noise = np.abs(v[sel]).max() / np.sqrt(1.4)  # in units of the dense gas' sound speed
         results[(policy, form, ratio)] = (blip, noise)
+        conservation[(policy, form, ratio)] = totals(run)
 
-print(f"{'density policy':18s} {'pressureGradient':>16s} {'ratio':>6s} {'max|p-1|':>10s} {'max|v|/c':>10s}")
+print(f"{'density policy':18s} {'pressureGradient':>16s} {'ratio':>6s} {'max|p-1|':>10s} {'max|v|/c':>10s}"
+      f" {'|P|/(M c)':>10s} {'dE/E0':>10s}")
 for ratio in ratios:
     for form in forms:
         for policy in policies:
             blip, noise = results[(policy, form, ratio)]
-            print(f"{policy:18s} {form:>16s} {ratio:6d} {blip:10.4f} {noise:10.4f}")
+            dm, momentum, energy = conservation[(policy, form, ratio)]
+            print(f"{policy:18s} {form:>16s} {ratio:6d} {blip:10.4f} {noise:10.4f} {momentum:10.1e} {energy:10.1e}")
 
 failed = False
 best = min(results[(policy, form, 100)][0] for policy in policies for form in forms)
@@ -113,5 +135,10 @@ for key, (blip0, noise0) in MEASURED.items():
         if value > limit:
             print(f"FAIL {key}: {name} {value:.4f} > {limit:.4f} (measured {measured})")
             failed = True
+for key, (dm, momentum, energy) in conservation.items():
+    if dm != 0 or momentum > 1e-12 or abs(energy) > ENERGY_DRIFT:
+        print(f"FAIL {key}: mass change {dm}, |P|/(M c) {momentum:.1e} (> 1e-12?), dE/E0 {energy:.1e} "
+              f"(beyond {ENERGY_DRIFT}?)")
+        failed = True
 shutil.rmtree(runs, ignore_errors=True)
 sys.exit(1 if failed else 0)
