@@ -333,7 +333,10 @@ int Solver<D>::run() {
 
         if (time_.writeTime()) write();
         functions_.step(store_, SampleTime{time_.value(), time_.index(), time_.writeTime()});
-        if (printing) report();
+        if (printing) {
+            report();
+            log_.flush();  // a redirected log is block-buffered: keep it current, and whole on a crash
+        }
     }
     functions_.end();
 
