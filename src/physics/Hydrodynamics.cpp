@@ -20,8 +20,15 @@
 ///   with V_j from the previous step. Away from interfaces every pair is similar and this is the
 ///   summation density; at a copper/gas interface the gas sees the copper as gas-filled volume, so
 ///   neither side's density is smeared by the other's mass (the "compositing density" of the
-///   paper's reference [10]). Particle masses never change: mass is conserved exactly by every
-///   policy.
+///   paper's reference [10]).
+///     generalisedSwitch  equation 2 read per particle: a particle with any neighbour j with
+///                       |rho_i/rho_j - 1| > xi keeps the density evolved by continuity (as above),
+///                       every other particle takes the summation density; the field
+///                       densitySwitch shows which (1: continuity). Where a free surface or a
+///                       rarefaction into vacuum makes neighbours dissimilar, this reading stays
+///                       well posed; the per-pair reading there sees a particle with only
+///                       dissimilar neighbours as nearly empty, and with variable h its h runs away.
+///   Particle masses never change: mass is conserved exactly by every policy.
 ///
 ///   Momentum and energy, symmetric form with W_ij = (W(h_i) + W(h_j))/2:
 ///     dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
@@ -63,8 +70,8 @@
 ///       hydrodynamics
 ///       {
 ///           kernel           cubicSpline;  // cubicSpline | quinticSpline | wendlandC2 | wendlandC4
-///           density          summation;    // summation | continuity | generalised | ownMassSummation
-///           xi               0.2;          // generalised only
+///           density          summation;    // summation | continuity | generalised | generalisedSwitch | ownMassSummation
+///           xi               0.2;          // generalised and generalisedSwitch
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
@@ -94,7 +101,7 @@ template <int D>
 class Hydrodynamics final : public Package<D> {
 public:
     using Vector = typename Dim<D>::Vector;
-    enum class DensityPolicy { summation, continuity, generalised, ownMassSummation };
+    enum class DensityPolicy { summation, continuity, generalised, generalisedSwitch, ownMassSummation };
 
     Hydrodynamics(const std::string& name, const Dictionary& dict, const PackageContext& context)
         : Package<D>(name),
@@ -112,11 +119,12 @@ public:
             ghosts_.add(GhostBoundary<D>::New("axis", axis));
         }
         const std::string density = dict.getWordOrDefault(
-            "density", {"summation", "continuity", "generalised", "ownMassSummation"}, "summation");
-        density_ = density == "summation"    ? DensityPolicy::summation
-                   : density == "continuity" ? DensityPolicy::continuity
-                   : density == "generalised" ? DensityPolicy::generalised
-                                              : DensityPolicy::ownMassSummation;
+            "density", {"summation", "continuity", "generalised", "generalisedSwitch", "ownMassSummation"}, "summation");
+        density_ = density == "summation"          ? DensityPolicy::summation
+                   : density == "continuity"       ? DensityPolicy::continuity
+                   : density == "generalised"      ? DensityPolicy::generalised
+                   : density == "generalisedSwitch" ? DensityPolicy::generalisedSwitch
+                                                    : DensityPolicy::ownMassSummation;
         xi_ = dict.getScalarOrDefault("xi", Dimensions::none(), 0.2);
         if (!(xi_ > 0)) throw Error("xi must be positive", dict.where("xi"));
         variableH_ = dict.getWordOrDefault("smoothingLength", {"constant", "variable"}, "constant") == "variable";
@@ -147,10 +155,13 @@ public:
         store.addScalarField("vsig", Dimensions::velocity(), true, "signal speed of the time-step limit");
         store.addScalarField("dedt", Dimensions::make(0, 2, -3), true, "rate of specific internal energy");
         evolved.addScalar("e", "dedt");
-        if (density_ == DensityPolicy::continuity) {
+        if (evolvesDensity()) {
             store.addScalarField("drhodt", Dimensions::make(1, -3, -1), true, "rate of density");
             evolved.addScalar("rho", "drhodt");
         }
+        if (density_ == DensityPolicy::generalisedSwitch)
+            store.addScalarField("densitySwitch", Dimensions::none(), true,
+                                 "1 where generalisedSwitch keeps the continuity density, 0 where it sums");
         if (balsara_) store.addScalarField("balsara", Dimensions::none(), false, "Balsara switch");
     }
 
@@ -326,6 +337,10 @@ private:
             mAll_[g] = 2 * std::numbers::pi * radius(x[g], h[g]) * mu[g];
         return mAll_;
     }
+    /// The density is an evolved field (continuity, or the continuity part of the switch).
+    bool evolvesDensity() const {
+        return density_ == DensityPolicy::continuity || density_ == DensityPolicy::generalisedSwitch;
+    }
     /// |r| bounded below by h/4 near the axis (r-z).
     static Real radius(const Vector& x, Real h) { return std::max<Real>(std::abs(x[0]), 0.25 * h); }
 
@@ -344,11 +359,13 @@ private:
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();
         const Real support = kernel_.support();
+        Real* switched = density_ == DensityPolicy::generalisedSwitch ? store.scalar("densitySwitch").data() : nullptr;
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
             const Real hi = h[i];
             Real similar = m[i] * kernel_.W0(hi);
             Real dissimilarVolume = 0;
+            bool interface = false;
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const Index j = neighbours[k];
                 const Real r = (x[i] - x[j]).norm();
@@ -363,12 +380,22 @@ private:
                         else
                             similar += m[j] * w;
                         break;
+                    case DensityPolicy::generalisedSwitch:
+                        similar += m[j] * w;
+                        interface = interface || std::abs(rho[i] / rho[j] - 1) > xi_;
+                        break;
                     case DensityPolicy::continuity: break;
                 }
             }
-            // A particle whose neighbourhood is nearly all dissimilar keeps at least its similar
-            // part doubled (the denominator is bounded below by 1/2).
-            rhoNew_[i] = similar / std::max<Real>(0.5, 1 - dissimilarVolume);
+            if (switched) {
+                // next to a dissimilar neighbour: keep the continuity-evolved density
+                switched[i] = interface ? 1 : 0;
+                rhoNew_[i] = interface ? rho[i] : similar;
+            } else {
+                // A particle whose neighbourhood is nearly all dissimilar keeps at least its
+                // similar part doubled (the denominator is bounded below by 1/2).
+                rhoNew_[i] = similar / std::max<Real>(0.5, 1 - dissimilarVolume);
+            }
         }
         store.scalar("rho").swap(rhoNew_);
         updateSmoothingLength(store);
@@ -429,7 +456,7 @@ private:
         auto& a = store.vector("dvdt");
         auto& dedt = store.scalar("dedt");
         auto& vsig = store.scalar("vsig");
-        Real* drhodt = density_ == DensityPolicy::continuity ? store.scalar("drhodt").data() : nullptr;
+        Real* drhodt = evolvesDensity() ? store.scalar("drhodt").data() : nullptr;
         const auto& set = setIndex(store);
         const auto& offsets = list_.offsets();
         const auto& neighbours = list_.neighbours();

@@ -46,7 +46,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 case = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
-policies = ["summation", "continuity", "generalised", "ownMassSummation"]
+policies = ["summation", "continuity", "generalised", "generalisedSwitch", "ownMassSummation"]
 forms = ["standard", "interface"]
 ratios = [10, 100]
 gamma, p0, rhoL, u0, x0, dx = 1.4, 1.0, 1.0, 1.0, 0.5, 0.0025
@@ -63,18 +63,22 @@ MEASURED = {
     ("summation", "standard", 10):         (0.2826, 2.70e-02, 1.07e-01, 0.042, 0.344, 0.485, 6.84e-08),
     ("continuity", "standard", 10):        (0.4303, 4.71e-02, 1.76e-01, 0.067, 0.260, 0.309, 1.14e-06),
     ("generalised", "standard", 10):       (0.3961, 4.26e-02, 1.66e-01, -0.218, 0.300, 0.760, 9.55e-07),
+    ("generalisedSwitch", "standard", 10): (0.4330, 4.39e-02, 1.67e-01, 0.076, 0.275, 0.318, 1.36e-06),
     ("ownMassSummation", "standard", 10):  (0.4185, 4.23e-02, 1.65e-01, 0.043, 0.275, 0.350, 1.46e-06),
     ("summation", "interface", 10):        (1.4648, 1.55e-02, 6.62e-02, 0.196, 0.340, 0.563, 1.28e-07),
     ("continuity", "interface", 10):       (0.0, 1.12e-13, 4.24e-13, 0.0, 0.0, 0.0, 3.56e-07),
     ("generalised", "interface", 10):      (0.0035, 3.93e-07, 1.59e-06, 0.002, 0.0, 0.0, 1.16e-07),
+    ("generalisedSwitch", "interface", 10): (0.0044, 4.92e-04, 1.95e-03, 0.001, 0.003, 0.015, 1.15e-07),
     ("ownMassSummation", "interface", 10): (0.0035, 4.84e-14, 1.83e-13, 0.002, 0.0, 0.0, 8.63e-08),
     ("summation", "standard", 100):        (0.4752, 2.69e-03, 1.32e-02, 0.222, 0.627, 0.415, 7.73e-07),
     ("continuity", "standard", 100):       (0.9726, 3.95e-03, 1.93e-02, 0.066, 0.306, 0.365, 3.32e-04),
     ("generalised", "standard", 100):      (0.9640, 3.82e-03, 1.89e-02, -0.137, 0.325, 0.666, 2.85e-04),
+    ("generalisedSwitch", "standard", 100): (0.9701, 3.99e-03, 1.88e-02, 0.097, 0.349, 0.385, 3.39e-04),
     ("ownMassSummation", "standard", 100): (0.9759, 3.98e-03, 1.94e-02, 0.041, 0.249, 0.336, 3.06e-04),
     ("summation", "interface", 100):       (9.6925, 2.96e-03, 1.88e-02, 0.220, 0.435, 0.457, 1.27e-07),
     ("continuity", "interface", 100):      (0.0, 8.37e-13, 2.50e-12, 0.0, 0.0, 0.0, 1.41e-06),
     ("generalised", "interface", 100):     (0.0035, 1.74e-08, 1.03e-07, 0.002, 0.0, 0.0, 4.53e-07),
+    ("generalisedSwitch", "interface", 100): (0.0039, 6.53e-05, 3.19e-04, 0.003, 0.004, 0.013, 4.56e-07),
     ("ownMassSummation", "interface", 100):(0.0035, 1.87e-13, 8.26e-13, 0.002, 0.0, 0.0, 2.57e-07),
 }
 QUANTITIES = ("blip", "noise", "maxNoise", "xErr", "xLag", "width", "dE")

@@ -18,7 +18,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 case = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
-policies = ["summation", "continuity", "generalised", "ownMassSummation"]
+policies = ["summation", "continuity", "generalised", "generalisedSwitch", "ownMassSummation"]
 forms = ["standard", "interface"]
 ratios = [10, 100]
 # (blip, noise) measured at t = 0.05 (README.md table); a result more than 20 % (or 1e-3) above
@@ -27,18 +27,22 @@ MEASURED = {
     ("summation", "standard", 10): (0.2824, 0.1075),
     ("continuity", "standard", 10): (0.4303, 0.1763),
     ("generalised", "standard", 10): (0.3961, 0.1660),
+    ("generalisedSwitch", "standard", 10): (0.4330, 0.1670),
     ("ownMassSummation", "standard", 10): (0.4185, 0.1649),
     ("summation", "interface", 10): (1.4642, 0.0662),
     ("continuity", "interface", 10): (0.0, 0.0),
     ("generalised", "interface", 10): (0.0035, 0.0),
+    ("generalisedSwitch", "interface", 10): (0.0044, 0.0020),
     ("ownMassSummation", "interface", 10): (0.0035, 0.0),
     ("summation", "standard", 100): (0.4752, 0.0132),
     ("continuity", "standard", 100): (0.9726, 0.0193),
     ("generalised", "standard", 100): (0.9640, 0.0189),
+    ("generalisedSwitch", "standard", 100): (0.9701, 0.0188),
     ("ownMassSummation", "standard", 100): (0.9759, 0.0194),
     ("summation", "interface", 100): (9.6911, 0.0188),
     ("continuity", "interface", 100): (0.0, 0.0),
     ("generalised", "interface", 100): (0.0035, 0.0),
+    ("generalisedSwitch", "interface", 100): (0.0039, 0.0003),
     ("ownMassSummation", "interface", 100): (0.0035, 0.0),
 }
 
