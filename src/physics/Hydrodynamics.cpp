@@ -20,14 +20,15 @@
 ///   with V_j from the previous step. Away from interfaces every pair is similar and this is the
 ///   summation density; at a copper/gas interface the gas sees the copper as gas-filled volume, so
 ///   neither side's density is smeared by the other's mass (the "compositing density" of the
-///   paper's reference [10]).
+///   paper's reference [10]). A particle with no similar neighbour sums over all of them: for it
+///   the solved form is degenerate (with V_i = m_i/rho_i any density solves it at full kernel
+///   coverage, and only zero at a free surface, where its h would run away).
 ///     generalisedSwitch  equation 2 read per particle: a particle with any neighbour j with
 ///                       |rho_i/rho_j - 1| > xi keeps the density evolved by continuity (as above),
 ///                       every other particle takes the summation density; the field
-///                       densitySwitch shows which (1: continuity). Where a free surface or a
-///                       rarefaction into vacuum makes neighbours dissimilar, this reading stays
-///                       well posed; the per-pair reading there sees a particle with only
-///                       dissimilar neighbours as nearly empty, and with variable h its h runs away.
+///                       densitySwitch shows which (1: continuity). A shock makes neighbours
+///                       dissimilar too, and there this reading is continuity (hydro/sodShockTube1D
+///                       validation: L1(rho) 0.00875 against 0.00388 per pair, 0.00374 summation).
 ///   Particle masses never change: mass is conserved exactly by every policy.
 ///
 ///   Momentum and energy, symmetric form with W_ij = (W(h_i) + W(h_j))/2:
@@ -364,8 +365,8 @@ private:
         for (Index i = 0; i < n; ++i) {
             const Real hi = h[i];
             Real similar = m[i] * kernel_.W0(hi);
-            Real dissimilarVolume = 0;
-            bool interface = false;
+            Real dissimilarVolume = 0, all = similar;
+            bool interface = false, anySimilar = false;
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const Index j = neighbours[k];
                 const Real r = (x[i] - x[j]).norm();
@@ -375,10 +376,13 @@ private:
                     case DensityPolicy::summation: similar += m[j] * w; break;
                     case DensityPolicy::ownMassSummation: similar += (set[j] == set[i] ? m[j] : m[i]) * w; break;
                     case DensityPolicy::generalised:
-                        if (std::abs(rho[i] / rho[j] - 1) > xi_)
+                        all += m[j] * w;
+                        if (std::abs(rho[i] / rho[j] - 1) > xi_) {
                             dissimilarVolume += m[j] / rho[j] * w;
-                        else
+                        } else {
                             similar += m[j] * w;
+                            anySimilar = true;
+                        }
                         break;
                     case DensityPolicy::generalisedSwitch:
                         similar += m[j] * w;
@@ -391,6 +395,11 @@ private:
                 // next to a dissimilar neighbour: keep the continuity-evolved density
                 switched[i] = interface ? 1 : 0;
                 rhoNew_[i] = interface ? rho[i] : similar;
+            } else if (density_ == DensityPolicy::generalised && !anySimilar) {
+                // No similar neighbour: the compositing sum would hold i's own mass alone, and
+                // its solution is degenerate (any density at full kernel coverage, zero at a free
+                // surface); such a particle (the front of an expansion into vacuum) sums.
+                rhoNew_[i] = all;
             } else {
                 // A particle whose neighbourhood is nearly all dissimilar keeps at least its
                 // similar part doubled (the denominator is bounded below by 1/2).

@@ -9,14 +9,16 @@ momentum 1.3e-17 (the free ends exert no force: exact), |dE/E0| 1.1e-6.
 import sys
 
 THRESHOLDS = {"L1(rho)": 0.0041, "L1(v)": 0.0133, "L1(p)": 0.0046}
-# `-policy generalisedSwitch`: the same tube with that density (validation/validate runs it):
-# measured L1(rho) 0.00875, L1(v) 0.0166, L1(p) 0.00778 (continuity at the shock and the contact,
-# where neighbours differ by more than xi = 0.2; the per-pair `generalised` does not reach t = 0.2
-# here: its free-end particle runs away)
+# `-policy NAME`: the same tube with that density (validation/validate runs both):
+#   generalised        measured L1(rho) 0.00388, L1(v) 0.0134, L1(p) 0.00503 (its particles at the
+#                      free ends' expansion front have no similar neighbour and sum)
+#   generalisedSwitch  measured L1(rho) 0.00875, L1(v) 0.0166, L1(p) 0.00778 (continuity at the
+#                      shock and the contact, where neighbours differ by more than xi = 0.2)
 if "-policy" in sys.argv:
     policy = sys.argv.pop(sys.argv.index("-policy") + 1)
     sys.argv.remove("-policy")
-    THRESHOLDS = {"generalisedSwitch": {"L1(rho)": 0.0097, "L1(v)": 0.0184, "L1(p)": 0.0086}}[policy]
+    THRESHOLDS = {"generalised": {"L1(rho)": 0.0043, "L1(v)": 0.0148, "L1(p)": 0.0056},
+                  "generalisedSwitch": {"L1(rho)": 0.0097, "L1(v)": 0.0184, "L1(p)": 0.0086}}[policy]
 ENERGY_DRIFT = 1.5e-6     # measured 1.1e-6
 MOMENTUM = 1e-14          # measured 1.3e-17 (of a momentum scale M c = 1.3)
 

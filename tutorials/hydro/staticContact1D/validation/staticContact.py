@@ -26,7 +26,7 @@ ratios = [10, 100]
 MEASURED = {
     ("summation", "standard", 10): (0.2824, 0.1075),
     ("continuity", "standard", 10): (0.4303, 0.1763),
-    ("generalised", "standard", 10): (0.3961, 0.1660),
+    ("generalised", "standard", 10): (0.4074, 0.1589),
     ("generalisedSwitch", "standard", 10): (0.4330, 0.1670),
     ("ownMassSummation", "standard", 10): (0.4185, 0.1649),
     ("summation", "interface", 10): (1.4642, 0.0662),
@@ -36,7 +36,7 @@ MEASURED = {
     ("ownMassSummation", "interface", 10): (0.0035, 0.0),
     ("summation", "standard", 100): (0.4752, 0.0132),
     ("continuity", "standard", 100): (0.9726, 0.0193),
-    ("generalised", "standard", 100): (0.9640, 0.0189),
+    ("generalised", "standard", 100): (0.9665, 0.0184),
     ("generalisedSwitch", "standard", 100): (0.9701, 0.0188),
     ("ownMassSummation", "standard", 100): (0.9759, 0.0194),
     ("summation", "interface", 100): (9.6911, 0.0188),
