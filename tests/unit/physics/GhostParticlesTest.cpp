@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "HydroTestCase.hpp"
 #include "physics/GhostParticles.hpp"
-#include "physics/Integrator.hpp"
-#include "physics/Package.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +10,6 @@ using namespace era;
 
 namespace {
 Dictionary boundaries(const std::string& text) { return Dictionary::readString(text, "boundariesTest"); }
-
-const char* const gasMaterial = "gas { equationOfState idealGas; gamma 1.4; viscosity { alpha 1; beta 2; } }";
 
 /// A cartesian lattice of spacing dx filling [0, nx dx) x [0, ny dx), cell centres.
 std::vector<Dim<2>::Vector> lattice(int nx, int ny, Real dx) {
@@ -24,27 +21,14 @@ std::vector<Dim<2>::Vector> lattice(int nx, int ny, Real dx) {
 
 /// Densities by summation of a uniform gas filling the lattice, with the given boundaries.
 std::vector<Real> latticeDensity(const std::string& boundaryText, int nx, int ny, Real dx) {
-    ParticleStore<2> store;
-    EvolvedFields evolved;
-    auto integrator = Integrator<2>::New(Dictionary::readString("integrator leapfrog;"));
-    integrator->registerFields(store, evolved);
-    const Dictionary materials = Dictionary::readString(gasMaterial);
-    const Dictionary bounds = boundaries(boundaryText);
-    PackageContext context;
-    context.materials = &materials;
-    context.boundaries = &bounds;
-    auto hydro = Package<2>::New("hydrodynamics", Dictionary::readString("kernel quinticSpline;"), context);
-    hydro->registerFields(store, evolved);
     const auto x = lattice(nx, ny, dx);
-    store.addSet("gas", "gas", static_cast<Index>(x.size()));
-    store.vector("x") = x;
-    for (auto& m : store.scalar("m")) m = dx * dx;
-    for (auto& h : store.scalar("h")) h = 1.3 * dx;
-    for (auto& r : store.scalar("rho")) r = 1;
-    hydro->initialise(store);
-    hydro->run(Stage::neighbours, store, 0);
-    hydro->run(Stage::density, store, 0);
-    return store.scalar("rho");
+    era::testing::HydroTestCase<2> c("kernel quinticSpline;", boundaryText, "", static_cast<Index>(x.size()));
+    c.store.vector("x") = x;
+    for (auto& m : c.store.scalar("m")) m = dx * dx;
+    for (auto& h : c.store.scalar("h")) h = 1.3 * dx;
+    for (auto& r : c.store.scalar("rho")) r = 1;
+    c.run({Stage::neighbours, Stage::density});
+    return c.store.scalar("rho");
 }
 }  // namespace
 

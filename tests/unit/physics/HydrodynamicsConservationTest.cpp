@@ -3,8 +3,7 @@
 // dimension and geometry, with ghosts: sum_i m_i (v_i . dv_i/dt + de_i/dt) = 0 (total energy), and
 // sum_i m_i dv_i/dt = 0 (momentum; the axial component in r-z) where no wall acts.
 
-#include "physics/Integrator.hpp"
-#include "physics/Package.hpp"
+#include "HydroTestCase.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +12,6 @@
 using namespace era;
 
 namespace {
-
-const char* const gasMaterial = "gas { equationOfState idealGas; gamma 1.4; viscosity { alpha 1; beta 2; } }";
 
 struct Rates {
     Real energyRate = 0;   ///< sum m (v.a + de/dt)
@@ -27,24 +24,12 @@ struct Rates {
 /// velocities and energies, through the neighbour, density, equation-of-state and force stages.
 template <int D>
 Rates rates(const std::string& hydro, const std::string& boundaryText, const std::string& geometry, bool uniform = false) {
-    ParticleStore<D> store;
-    EvolvedFields evolved;
-    auto integrator = Integrator<D>::New(Dictionary::readString("integrator leapfrog;"));
-    integrator->registerFields(store, evolved);
-    const Dictionary materials = Dictionary::readString(gasMaterial);
-    const Dictionary bounds = Dictionary::readString(boundaryText);
-    PackageContext context;
-    context.geometry = geometry;
-    context.materials = &materials;
-    context.boundaries = &bounds;
-    auto package = Package<D>::New("hydrodynamics", Dictionary::readString(hydro), context);
-    package->registerFields(store, evolved);
-
     const int n = D == 3 ? 8 : (D == 2 ? 16 : 40);
     const Real dx = 1.0 / n;
     Index count = 1;
     for (int d = 0; d < D; ++d) count *= n;
-    store.addSet("gas", "gas", count);
+    era::testing::HydroTestCase<D> c(hydro, boundaryText, geometry, count);
+    auto& store = c.store;
     std::mt19937 random(12345);
     std::uniform_real_distribution<Real> jitter(-0.2 * dx, 0.2 * dx), speed(-1, 1), energy(1, 3);
     auto& x = store.vector("x");
@@ -61,9 +46,7 @@ Rates rates(const std::string& hydro, const std::string& boundaryText, const std
         // ring masses in r-z
         store.scalar("m")[i] = std::pow(dx, D) * (geometry == "axisymmetric" ? 2 * 3.14159265358979 * x[i][0] : 1);
     }
-    package->initialise(store);
-    for (auto stage : {Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces})
-        package->run(stage, store, 0);
+    c.run({Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces});
 
     Rates out;
     out.momentumRate.assign(D, 0);
