@@ -30,15 +30,25 @@
 ///                       dissimilar too, and there this reading is continuity (hydro/sodShockTube1D
 ///                       validation: L1(rho) 0.00875 against 0.00388 per pair, 0.00374 summation).
 ///     hybridSummation   the summation density where i's kernel is complete, the continuity
-///                       density where it is not (free surfaces): the Shepard sum
-///                       sum_j V_j W_ij (self included, V_j of the previous step) below
-///                       `shepardLimit` (default 0.95) keeps the continuity density (Spheral's
-///                       HybridSumDensity); densitySwitch shows which (1: continuity). A summed
-///                       particle's density has no rate: it keeps the summed value through the
-///                       step, and the volumes V_j of the next sum are summed ones. Inside a
-///                       solid the density then follows the positions, so an odd-even density
-///                       mode, which the continuity equation does not see, cannot grow (the r-z
-///                       axis column of solids/taylorBarCopperRZ), and a free surface has no deficit.
+///                       density where it is not (free surfaces), blended between: with the
+///                       Shepard sum S_i = sum_j V_j W_ij (self included, V_j of the previous
+///                       step), the summed share is w_i = 1 for S_i >= `shepardLimit` (default
+///                       0.95), 0 below shepardLimit - `shepardBlend` (default 0.05), linear
+///                       between, and rho_i = w_i sum_j m_j W_ij + (1 - w_i) rho_i,continuity
+///                       (Spheral's HybridSumDensity has the switch alone); densitySwitch is
+///                       1 - w_i. A fully summed particle's density has no rate: it keeps the
+///                       summed value through the step, and the volumes V_j of the next sum are
+///                       summed ones. Inside a solid the density then follows the positions, so
+///                       an odd-even density mode, which the continuity equation does not see,
+///                       cannot grow (the r-z axis column of solids/taylorBarCopperRZ), and a
+///                       free surface has no deficit. The blend matters: the summed density of a
+///                       particle with S_i = 0.95 is about 5 % below its continuity density, and
+///                       a switch without it (shepardBlend 0) changes the density, and the
+///                       pressure, by that much in one step whenever a particle at a moving
+///                       surface crosses the limit; each such jump puts an error of the time
+///                       integration into the total energy (solids/taylorBarCopperRZ: dE/E0
+///                       +6.4e-4 from 27 us, when the mushroom's edge starts to cross; -3.7e-5
+///                       with the blend).
 ///   Particle masses never change: mass is conserved exactly by every policy.
 ///
 ///   Momentum and energy, symmetric form with W_ij = (W(h_i) + W(h_j))/2:
@@ -102,7 +112,8 @@
 ///           kernel           cubicSpline;  // cubicSpline | quinticSpline | wendlandC2 | wendlandC4
 ///           density          summation;    // summation | continuity | generalised | generalisedSwitch | ownMassSummation | hybridSummation
 ///           xi               0.2;          // generalised and generalisedSwitch
-///           shepardLimit     0.95;         // hybridSummation
+///           shepardLimit     0.95;         // hybridSummation: summed from this Shepard sum up,
+///           shepardBlend     0.05;         //   blended with the continuity density over this width below it
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
@@ -166,6 +177,9 @@ public:
         shepardLimit_ = dict.getScalarOrDefault("shepardLimit", Dimensions::none(), 0.95);
         if (!(shepardLimit_ > 0 && shepardLimit_ <= 1))
             throw Error("shepardLimit must be in (0, 1]", dict.where("shepardLimit"));
+        shepardBlend_ = dict.getScalarOrDefault("shepardBlend", Dimensions::none(), 0.05);
+        if (!(shepardBlend_ >= 0 && shepardBlend_ < shepardLimit_))
+            throw Error("shepardBlend must be in [0, shepardLimit)", dict.where("shepardBlend"));
         xi_ = dict.getScalarOrDefault("xi", Dimensions::none(), 0.2);
         if (!(xi_ > 0)) throw Error("xi must be positive", dict.where("xi"));
         variableH_ = dict.getWordOrDefault("smoothingLength", {"constant", "variable"}, "constant") == "variable";
@@ -496,9 +510,14 @@ private:
                     case DensityPolicy::continuity: break;
                 }
             }
-            // hybridSummation: an incomplete kernel (a free surface) keeps the continuity density
-            if (density_ == DensityPolicy::hybridSummation) interface = shepard < shepardLimit_;
-            if (switched) {
+            if (density_ == DensityPolicy::hybridSummation) {
+                // the summed share: 1 from the Shepard limit up, 0 below limit - blend, linear between
+                const Real summedShare =
+                    shepardBlend_ > 0 ? std::clamp<Real>((shepard - shepardLimit_) / shepardBlend_ + 1, 0, 1)
+                                      : (shepard >= shepardLimit_ ? 1 : 0);
+                switched[i] = 1 - summedShare;
+                rhoNew_[i] = summedShare * similar + (1 - summedShare) * rho[i];
+            } else if (switched) {
                 // next to a dissimilar neighbour (or at a free surface): keep the continuity-evolved density
                 switched[i] = interface ? 1 : 0;
                 rhoNew_[i] = interface ? rho[i] : similar;
@@ -1013,6 +1032,7 @@ private:
     DensityPolicy density_ = DensityPolicy::summation;
     Real xi_ = 0.2;
     Real shepardLimit_ = 0.95;
+    Real shepardBlend_ = 0.05;
     bool variableH_ = false;
     Real eta_ = 1.3;
     bool compatibleEnergy_ = true;

@@ -5,12 +5,14 @@
 // Wilkins' rule; the corrected velocity gradient is exact for linear fields up to a free surface.
 
 #include "HydroTestCase.hpp"
+#include "kernels/Kernel.hpp"
 #include "physics/SolidStress.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -215,45 +217,62 @@ TEST(SolidStress, totalLagrangianRefusesWhatItCannotDo) {
               std::string::npos);
     EXPECT_NE(message("density hybridSummation; shepardLimit 1.5;", "", "", solid).find("shepardLimit must be in"),
               std::string::npos);
+    EXPECT_NE(message("density hybridSummation; shepardBlend 0.96;", "", "", solid).find("shepardBlend must be in"),
+              std::string::npos);
 }
 
 // `density hybridSummation`: on a block with free surfaces the particles with a complete kernel
-// (Shepard sum >= 0.95) take the summed density and no density rate; those at the surfaces keep
-// the continuity density and its rate (here a uniform expansion, div v = 0.2).
-TEST(SolidStress, hybridSummationSumsInsideAndIntegratesAtTheSurfaces) {
+// (Shepard sum >= 0.95) take the summed density and no density rate; those at the surfaces
+// (Shepard sum < 0.90) keep the continuity density and its rate (here a uniform expansion,
+// div v = 0.2); between, the density is the blend of the two with the summed share
+// (S - 0.95)/0.05 + 1. The right half's continuity density is 1.08, so its inner Shepard sums
+// (about 1/1.08) fall between the two limits. The sums are recomputed here over all pairs.
+TEST(SolidStress, hybridSummationSumsInsideBlendsAndIntegratesAtTheSurfaces) {
     const int n = 14;
-    const Real dx = 1.0 / n;
+    const Real dx = 1.0 / n, h = 1.3 * dx;
     era::testing::HydroTestCase<2> c("density hybridSummation; smoothingLength constant;", "", "", n * n,
                                      "solid { equationOfState linear; rho0 1; c0 1; strength elastic; shearModulus 0.7; }");
     auto& store = c.store;
     for (Index i = 0; i < n * n; ++i) {
         store.vector("x")[i] << (i % n + 0.5) * dx, (i / n + 0.5) * dx;
         store.vector("v")[i] = 0.1 * store.vector("x")[i];
-        store.scalar("rho")[i] = 1.02;  // the evolved (continuity) value
+        store.scalar("rho")[i] = i % n < n / 2 ? 1.02 : 1.08;  // the evolved (continuity) value
         store.scalar("e")[i] = 0;
-        store.scalar("h")[i] = 1.3 * dx;
+        store.scalar("h")[i] = h;
         store.scalar("m")[i] = dx * dx;
     }
+    const auto& x = store.vector("x");
+    const std::vector<Real> rhoContinuity = store.scalar("rho");
     c.run({Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces});
-    int summed = 0, integrated = 0;
+    const Kernel<2> kernel(*KernelFunction::New("cubicSpline"));
+    int summed = 0, blended = 0, integrated = 0;
     for (Index i = 0; i < n * n; ++i) {
-        const Real x = store.vector("x")[i][0], y = store.vector("x")[i][1];
-        const bool inside = std::min({x, y, 1 - x, 1 - y}) > 2 * 1.3 * dx;  // a complete kernel
-        const bool surface = std::min({x, y, 1 - x, 1 - y}) < dx;            // the outer row
+        Real sum = 0, shepard = 0;
+        for (Index j = 0; j < n * n; ++j) {
+            const Real w = kernel.W((x[i] - x[j]).norm(), h);
+            sum += dx * dx * w;
+            shepard += dx * dx / rhoContinuity[j] * w;
+        }
+        const Real share = std::clamp<Real>((shepard - 0.95) / 0.05 + 1, 0, 1);
+        const Real distance = std::min({x[i][0], x[i][1], 1 - x[i][0], 1 - x[i][1]});
         const Real rho = store.scalar("rho")[i], rate = store.scalar("drhodt")[i];
-        if (store.scalar("densitySwitch")[i] == 0) {
+        EXPECT_NEAR(store.scalar("densitySwitch")[i], 1 - share, 1e-12);
+        EXPECT_NEAR(rho, share * sum + (1 - share) * rhoContinuity[i], 1e-12);
+        if (share == 1) {
             ++summed;
-            EXPECT_FALSE(surface) << "an outer particle summed at (" << x << ", " << y << ")";
-            EXPECT_NEAR(rho, 1.0, 0.02) << "the lattice sum";
+            EXPECT_GT(distance, dx) << "an outer particle summed at (" << x[i][0] << ", " << x[i][1] << ")";
             EXPECT_EQ(rate, 0);
-        } else {
+        } else if (share == 0) {
             ++integrated;
-            EXPECT_FALSE(inside) << "an inner particle integrated at (" << x << ", " << y << ")";
-            EXPECT_EQ(rho, 1.02) << "the continuity density is kept";
+            EXPECT_LT(distance, 2 * h) << "an inner particle integrated at (" << x[i][0] << ", " << x[i][1] << ")";
             EXPECT_LT(rate, 0) << "an expansion lowers it";
+        } else {
+            ++blended;
+            EXPECT_LT(rate, 0) << "the continuity share keeps its rate";
         }
     }
     EXPECT_GT(summed, 0);
+    EXPECT_GT(blended, 0);
     EXPECT_GT(integrated, 0);
 }
 

@@ -19,5 +19,5 @@ sys.exit(main("rz", {
     "reference": {"L": 21.55e-3, "D": 14.0e-3, "epsP": None, "source": "UNVERIFIED bilinear",
                   "other": {"L": 19.66e-3, "D": 13.42e-3, "epsP": 2.17, "source": "taylorBarCopper3D"}},
     "limits": None,  # reported only: the reference is not verified
-    "energyLimit": 8e-4,  # measured +6.41e-4 (README.md: the summed density's energy error)
+    "energyLimit": 5e-5,  # measured -3.67e-5 (README.md: +6.41e-4 without the density blend)
 }))

@@ -19,7 +19,7 @@ sys.exit(main("rz", {
     "reference": {"L": 26.52e-3, "D": 11.15e-3, "epsP": 1.78, "source": "DynELA",
                   "other": {"L": 26.56e-3, "D": 11.16e-3, "epsP": 1.81, "source": "Abaqus"}},
     "target": 0.03,  # the target for L_f and D_f
-    # measured (README.md), density hybridSummation: L +0.02 %, D -0.61 % (the reading moves by
-    # whole particles, s/2 = 0.25 %), dE/E0 +6.2e-5 (continuity: +0.05 %, -2.81 %, -2.2e-5)
-    "limits": {"L": 0.005, "D": 0.01, "energy": 7.5e-5},
+    # measured (README.md), density hybridSummation: L +0.02 %, D -0.68 % (the reading moves by
+    # whole particles, s/2 = 0.25 %), dE/E0 +3.5e-5 (continuity: +0.05 %, -2.81 %, -2.2e-5)
+    "limits": {"L": 0.005, "D": 0.01, "energy": 4.5e-5},
 }))
