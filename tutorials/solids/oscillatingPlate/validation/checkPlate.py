@@ -183,35 +183,35 @@ if reportOnly:
     sys.exit(0)
 
 # Thresholds: about 1.2x the measured values (README.md), with the measurement in each comment.
-# The period misses the 5 % target of the task: measured +8.74 % at dx = 0.002 with the corrected
-# stress divergence (README.md: the variants tried and what each gave; the check guards the
-# measured value, and the target is reported separately).
+# The updated-Lagrangian period misses the 5 % target of the task: measured +7.84 % at dx = 0.002,
+# h = 1.2 dx, with the corrected stress divergence (README.md: the variants tried and what each
+# gave; the check guards the measured value, and the target is reported separately).
 header, totals = table(os.path.join(case, "postProcessing", "totals", "0", "conservation.dat"))
 dE = totals[-1, header.index("dE/E0")]
 lengthChange = np.abs(arc / arc[0] - 1).max()
 # updated Lagrangian (the case) and total Lagrangian (run.totalLagrangian), the measured values of
 # each in the comments below: period, largest stretch, smallest distance (dx), mid-line change,
 # energy change
-limits = ({"period": 0.054, "stretch": 1.2, "closest": 0.8, "length": 0.003, "energy": 3.2e-7} if totalLagrangian
-          else {"period": 0.092, "stretch": 1.3, "closest": 0.7, "length": 0.005, "energy": 2.5e-7})
+limits = ({"period": 0.047, "stretch": 1.2, "closest": 0.8, "length": 0.003, "energy": 3.2e-7} if totalLagrangian
+          else {"period": 0.083, "stretch": 1.3, "closest": 0.7, "length": 0.005, "energy": 2.5e-7})
 checks = [
-    # measured +8.74 % over 4 half periods to t = 0.6 s (+13.41 % with the standard stress
-    # divergence); total Lagrangian +5.03 %
+    # measured +7.84 % over 4 half periods to t = 0.6 s (h = 1.3 dx: +8.74 %, and +13.41 % with
+    # the standard stress divergence); total Lagrangian +4.37 % (h = 1.3 dx: +5.03 %)
     (complete and abs(periodError) < limits["period"],
      f"period error {100 * periodError:+.2f} % (fails beyond {100 * limits['period']:.1f} %)"),
     # plate, clamp and tip: one body at every written time (measured: 1; without artificial stress 2)
     (mostClusters == 1, f"one cluster within 1.5 dx at every time (most: {mostClusters})"),
-    # measured 1.194 (t = 0.51 s; 1.211 with the standard divergence); without artificial stress
-    # beyond 1.5 from t = 0.02 s; total Lagrangian 1.110
+    # measured 1.133 (t = 0.07 s; h = 1.3 dx: 1.194); without artificial stress beyond 1.5 from
+    # t = 0.03 s; total Lagrangian 1.107
     (worstStretch < limits["stretch"],
      f"largest stretch of initial neighbours {worstStretch:.4f} (fails beyond {limits['stretch']})"),
-    # measured 0.768 dx (clumping: 0.12 dx without artificial stress); total Lagrangian 0.891 dx
+    # measured 0.861 dx (clumping: 0.23 dx without artificial stress); total Lagrangian 0.895 dx
     (closest > limits["closest"] * dx,
      f"smallest particle distance {closest / dx:.4f} dx (fails below {limits['closest']} dx)"),
-    # measured 0.36 % (the mid-line of an inextensible plate keeps its length L); total Lagrangian 0.22 %
+    # measured 0.41 % (the mid-line of an inextensible plate keeps its length L); total Lagrangian 0.21 %
     (lengthChange < limits["length"],
      f"mid-line length change {100 * lengthChange:.3f} % (fails beyond {100 * limits['length']:.1f} %)"),
-    # measured +2.15e-7 (the clamp does no work: the total energy is conserved); total Lagrangian +2.67e-7
+    # measured +1.90e-7 (the clamp does no work: the total energy is conserved); total Lagrangian +2.46e-7
     (abs(dE) < limits["energy"], f"energy change dE/E0 = {dE:+.3e} (fails beyond {limits['energy']:.1e})"),
 ]
 failed = False
