@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The material library: `material NAME;` pulls etc/materials/NAME under the case's own entries,
 // which override (sub-dictionaries entry by entry); an unknown name lists the library; every
-// shipped material builds its equation of state and strength model.
+// shipped material builds its equation of state, and every metal its strength model.
 
 #include "materials/EquationOfState.hpp"
 #include "materials/FailureModel.hpp"
@@ -58,6 +58,7 @@ TEST_F(ShippedEtc, everyShippedMaterialBuildsItsModels) {
         resolveMaterialLibrary(materials);
         const Dictionary& m = materials.subDict("m");
         const auto eos = EquationOfState::New(m);
+        if (eos->type() == "jwl") continue;  // explosives: JonesWilkinsLeeTest.cpp
         const Real rho0 = m.getScalar("rho0", Dimensions::density());
         EXPECT_NEAR(eos->pressure(rho0, 0), 0, 1e-6) << name;
         EXPECT_GT(eos->soundSpeed(rho0, 0), 3000) << name;
