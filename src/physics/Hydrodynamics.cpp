@@ -322,6 +322,7 @@ public:
                 if (solid_) solid_->afterEquationOfState(store);
                 break;
             case Stage::forces: forces(store); break;
+            case Stage::burn:
             case Stage::boundaries:
             case Stage::constraints: break;
         }

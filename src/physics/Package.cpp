@@ -4,8 +4,8 @@
 namespace era {
 
 const std::vector<Stage>& stageOrder() {
-    static const std::vector<Stage> order{Stage::neighbours, Stage::density, Stage::equationOfState,
-                                          Stage::boundaries, Stage::forces, Stage::constraints};
+    static const std::vector<Stage> order{Stage::neighbours, Stage::density,    Stage::equationOfState, Stage::burn,
+                                          Stage::boundaries, Stage::forces,     Stage::constraints};
     return order;
 }
 
@@ -14,6 +14,7 @@ std::string stageName(Stage stage) {
         case Stage::neighbours: return "neighbours";
         case Stage::density: return "density";
         case Stage::equationOfState: return "equationOfState";
+        case Stage::burn: return "burn";
         case Stage::boundaries: return "boundaries";
         case Stage::forces: return "forces";
         case Stage::constraints: return "constraints";

@@ -6,7 +6,9 @@
 ///   derivative evaluation, and votes on the time step (Spheral's physics packages). The solver
 ///   runs the stages in a fixed order, each over the packages that take part in it:
 ///
-///       neighbours -> density -> equationOfState -> boundaries -> forces -> constraints
+///       neighbours -> density -> equationOfState -> burn -> boundaries -> forces -> constraints
+///
+///   (burn: a reactive package scales the pressure the equation of state gave its explosive sets)
 ///
 ///   A scene pays only for what it declares: without a package there is no field and no stage.
 ///   Chosen by keyword through the `package` registry, from `constant/sphProperties`:
@@ -27,7 +29,7 @@
 
 namespace era {
 
-enum class Stage { neighbours, density, equationOfState, boundaries, forces, constraints };
+enum class Stage { neighbours, density, equationOfState, burn, boundaries, forces, constraints };
 
 /// The stages in the order the solver runs them.
 const std::vector<Stage>& stageOrder();

@@ -6,7 +6,7 @@
 ///   `system/controlDict` and its function objects, and runs, each step:
 ///
 ///       dt from the packages' votes -> integrator step (evaluating the stages
-///       neighbours -> density -> equationOfState -> boundaries -> forces of every package)
+///       neighbours -> density -> equationOfState -> burn -> boundaries -> forces of every package)
 ///       -> checks (a non-finite value stops the run with a diagnosis) -> function objects
 ///       -> write the time directory (atomically) and purge old ones.
 ///

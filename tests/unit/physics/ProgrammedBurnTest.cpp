@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Programmed burn: the lighting time of every particle is the earliest straight-line arrival from
+// point, line and plane detonators; the burn fraction ramps over burnWidth smoothing lengths and
+// never falls; it scales the pressure of the explosive sets only; bad input names the entry.
+
+#include "physics/Package.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+using namespace era;
+
+namespace {
+
+const char* const materialText =
+    "explosive { equationOfState idealGas; gamma 3; detonationVelocity 8000 [m/s]; }"
+    "inert { equationOfState idealGas; gamma 1.4; }";
+
+/// Two sets on a 2D lattice of 10 x 10 particles each: `charge` (explosive) in [0, 1)^2 and
+/// `liner` (inert) beside it; h = 0.13, e = 4e6, p = 1.
+struct BurnCase {
+    explicit BurnCase(const std::string& burn, const char* materials = materialText)
+        : materialDict(Dictionary::readString(materials, "materialProperties")) {
+        store.addVectorField("x", Dimensions::length());
+        store.addScalarField("h", Dimensions::length());
+        store.addScalarField("e", Dimensions::specificEnergy());
+        store.addScalarField("p", Dimensions::pressure());
+        PackageContext context;
+        context.materials = &materialDict;
+        package = Package<2>::New("programmedBurn", Dictionary::readString(burn, "sphProperties"), context);
+        package->registerFields(store, evolved);
+        store.addSet("charge", "explosive", 100);
+        store.addSet("liner", "inert", 100);
+        for (Index i = 0; i < 200; ++i) {
+            store.vector("x")[i] << 0.1 * (i % 10) + 0.05 + (i >= 100 ? 1.0 : 0.0), 0.1 * ((i % 100) / 10) + 0.05;
+            store.scalar("h")[i] = 0.13;
+            store.scalar("e")[i] = 4e6;
+        }
+    }
+    void burn(double t) {
+        std::fill(store.scalar("p").begin(), store.scalar("p").end(), 1.0);
+        package->run(Stage::burn, store, t);
+    }
+    Dictionary materialDict;
+    ParticleStore<2> store;
+    EvolvedFields evolved;
+    std::unique_ptr<Package<2>> package;
+};
+
+std::string message(const std::string& burn, const char* materials = materialText, Real e = 4e6) {
+    try {
+        BurnCase c(burn, materials);
+        std::fill(c.store.scalar("e").begin(), c.store.scalar("e").end(), e);
+        c.package->initialise(c.store);
+    } catch (const Error& error) {
+        return error.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(ProgrammedBurn, lightingTimeIsTheEarliestStraightArrival) {
+    BurnCase c("sets (charge); detonators {"
+               "  p { type point; position (0 0 0) [m]; time 1e-6 [s]; }"
+               "  l { type line; start (0 1 0) [m]; end (0.5 1 0) [m]; time 2e-5 [s]; }"
+               "  q { type plane; point (1 0 0) [m]; normal (-2 0 0); time 5e-5 [s]; } }");
+    c.package->initialise(c.store);
+    const auto& x = c.store.vector("x");
+    const auto& lighting = c.store.scalar("lightingTime");
+    const Real D = 8000;
+    for (Index i = 0; i < 100; ++i) {
+        const Real point = 1e-6 + x[i].norm() / D;
+        const Real along = std::clamp<Real>(x[i][0], 0, 0.5);
+        const Real line = 2e-5 + std::hypot(x[i][0] - along, x[i][1] - 1) / D;
+        const Real plane = 5e-5 + std::abs(1 - x[i][0]) / D;
+        EXPECT_NEAR(lighting[i], std::min({point, line, plane}), 1e-18) << i;
+    }
+    for (Index i = 100; i < 200; ++i) EXPECT_EQ(lighting[i], 0) << "the inert set is not lit";
+}
+
+TEST(ProgrammedBurn, fractionRampsNeverFallsAndScalesOnlyTheExplosive) {
+    BurnCase c("sets (charge); burnWidth 2; detonators { p { type point; position (0 0 0) [m]; } }");
+    c.package->initialise(c.store);
+    const auto& lighting = c.store.scalar("lightingTime");
+    const auto& fraction = c.store.scalar("burnFraction");
+    const auto& p = c.store.scalar("p");
+    const Real D = 8000, width = 2 * 0.13;
+    const Real t = 0.5 / D;
+    c.burn(t);
+    int partial = 0;
+    for (Index i = 0; i < 100; ++i) {
+        const Real expected = std::clamp<Real>((t - lighting[i]) * D / width, 0, 1);
+        EXPECT_NEAR(fraction[i], expected, 1e-12);
+        EXPECT_NEAR(p[i], expected, 1e-12) << "p = F p_products";
+        partial += expected > 0 && expected < 1;
+    }
+    EXPECT_GT(partial, 0);
+    for (Index i = 100; i < 200; ++i) EXPECT_EQ(p[i], 1) << "the inert set keeps its pressure";
+    const std::vector<Real> before = fraction;
+    c.burn(0.1 * t);  // an earlier time (a predictor stage): F never falls
+    for (Index i = 0; i < 100; ++i) EXPECT_EQ(fraction[i], before[i]);
+    c.burn(10 * t);
+    for (Index i = 0; i < 100; ++i) EXPECT_EQ(p[i], 1) << "burnt through";
+}
+
+TEST(ProgrammedBurn, badInputNamesTheEntry) {
+    const std::string det = "detonators { p { type point; position (0 0 0) [m]; } }";
+    EXPECT_EQ(message("sets (charge); " + det), "");
+    EXPECT_NE(message("sets (core); " + det).find("particle set 'core' does not exist"), std::string::npos);
+    EXPECT_NE(message("sets (liner); " + det).find("has no detonationVelocity"), std::string::npos);
+    EXPECT_NE(message("sets (charge);").find("needs a 'detonators' dictionary"), std::string::npos);
+    EXPECT_NE(message("sets (charge); detonators { p { type sphere; position (0 0 0); } }").find("sphere"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); detonators { p { type point; position (0 0 1) [m]; } }").find("2D space"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); detonators { l { type line; start (0 0 0); end (0 0 0); } }").find("start != end"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); burnWidth 0; " + det).find("burnWidth must be > 0"), std::string::npos);
+    EXPECT_NE(message("sets (charge); " + det, materialText, 0).find("give the body `e`"), std::string::npos);
+}
