@@ -14,24 +14,23 @@ Total energy (the chemical energy included): checked.
     checkGurney.py CASE [-strength]   (-strength: the Johnson-Cook plate of validation/validate:
                                        reported against the same references)
 """
-import math
 import os
 import sys
 
 import numpy as np
 
+from eraGurney import compare, open_faced, plate_history
 from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
-from eraValidation import conservation, read_columns, report
+from eraValidation import conservation, report
 
 strength = "-strength" in sys.argv
 case = os.path.abspath([a for a in sys.argv[1:] if not a.startswith("-")][0])
 
 # Gurney (reference-data.md section 4)
-MC = 7830 * 1e-3 / (1717 * 4e-3)
-GURNEY = 2700 * ((1 + (1 + 2 * MC) ** 3) / (6 * (1 + MC)) + MC) ** -0.5
+GURNEY = 2700 * open_faced(7830 * 1e-3 / (1717 * 4e-3))
 
-header, rows = read_columns(os.path.join(case, "postProcessing", "plateVelocity", "0", "setAverage.dat"))
-t, v = rows[:, header.index("Time")], -rows[:, header.index("v_x")]
+t, v = plate_history(case, "plateVelocity")
+v = -v
 
 samples = np.arange(0, t[-1] * (1 + 1e-12), 0.5e-6)
 lagrangian = run([Layer(1e-3, 100, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 4568),
@@ -39,10 +38,7 @@ lagrangian = run([Layer(1e-3, 100, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 
                         e0=8.5e9 / 1717, detonationVelocity=7980)],
                  start=-1e-3, detonatorAt=4e-3, tEnd=t[-1], sampleTimes=samples)
 vLag = -lagrangian[:, 1]
-vSph = np.interp(samples, t, v)
-late = samples >= 2e-6
-worst = np.max(np.abs(vSph - vLag)[late]) / vLag[-1]
-end = vSph[-1] / vLag[-1] - 1
+worst, end, vSph = compare(t, v, samples, vLag)
 gurney = vSph[-1] / GURNEY - 1
 crossing = samples[np.argmax(vSph >= GURNEY)]
 print(f"plate velocity at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D {vLag[-1]:.1f} m/s "

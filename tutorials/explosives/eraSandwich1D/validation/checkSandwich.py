@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""The ERA sandwich in 1D (reference-data.md section 4): steel h1 / Composition B 4 mm / steel
+2 mm, lit at the upper plate's face. Both plates' mass-averaged velocities
+(postProcessing/upperPlate, lowerPlate) against
+  - an independent 1D Lagrangian finite-difference run of the same slabs, equations of state and
+    programmed burn (etc/python/eraLagrangian1D.py, at twice the SPH resolution): the largest
+    difference from 2 us on, relative to the plate's final speed;
+  - the asymmetric Gurney formula with sqrt(2E) = 2.70 km/s (M the upper plate, N the lower,
+    C the charge), at the end.
+h1 is read from the upper plate's initial centre (-h1/2). Total energy: checked.
+
+    checkSandwich.py CASE
+"""
+import os
+import sys
+
+import numpy as np
+
+from eraGurney import asymmetric, compare, plate_history
+from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
+from eraValidation import conservation, read_columns, report
+
+case = os.path.abspath(sys.argv[1])
+header, rows = read_columns(os.path.join(case, "postProcessing", "upperPlate", "0", "setAverage.dat"))
+h1 = -2 * rows[0, header.index("x_x")]
+key = f"{1e3 * h1:.0f}"
+# measured (README.md) per h1 in mm: largest difference from the Lagrangian run (upper, lower),
+# difference from Gurney at 20 us (upper, lower), dE/E0; limits 1.2x (at least 0.2 points above
+# for the Lagrangian difference, 0.5 points for Gurney's)
+MEASURED = {"2": (0.0080, 0.0076, 0.0137, 0.0334, 1.19e-4), "6": (0.0078, 0.0112, 0.0034, 0.0219, 1.19e-4)}
+if key not in MEASURED:
+    sys.exit(f"checkSandwich.py: no measured thresholds for h1 = {key} mm (measured: {', '.join(MEASURED)})")
+
+vM, vN = asymmetric(7830 * h1 / (1717 * 4e-3), 7830 * 2e-3 / (1717 * 4e-3))
+gurney = (2700 * vM, 2700 * vN)
+steel = mie_gruneisen(7830, 4568, 1.49, 2.17)
+dx = 1e-5
+tU, vU = plate_history(case, "upperPlate")
+tL, vL = plate_history(case, "lowerPlate")
+samples = np.arange(0, tU[-1] * (1 + 1e-12), 0.5e-6)
+lagrangian = run([Layer(h1, round(h1 / dx), 7830, steel, 4568),
+                  Layer(4e-3, 400, 1717, jwl(1717, 524.2e9, 7.678e9, 4.2, 1.1, 0.34), 5000,
+                        e0=8.5e9 / 1717, detonationVelocity=7980),
+                  Layer(2e-3, 200, 7830, steel, 4568)],
+                 start=-h1, detonatorAt=0.0, tEnd=tU[-1], sampleTimes=samples)
+checks = []
+limits = MEASURED[key]
+for k, (name, t, v, vLag, g) in enumerate([("upper", tU, -vU, -lagrangian[:, 1], gurney[0]),
+                                           ("lower", tL, vL, lagrangian[:, 2], gurney[1])]):
+    worst, end, vSph = compare(t, v, samples, vLag)
+    error = vSph[-1] / g - 1
+    print(f"h1 = {key} mm, {name} plate at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D "
+          f"{vLag[-1]:.1f} m/s ({100 * end:+.2f} %); Gurney {g:.1f} m/s ({100 * error:+.2f} %)")
+    print("     t (us) / SPH / Lagrangian (m/s): " +
+          "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::8], vSph[::8], vLag[::8])))
+    limitLag, limitGurney = max(1.2 * limits[k], limits[k] + 0.002), max(1.2 * abs(limits[2 + k]), abs(limits[2 + k]) + 0.005)
+    checks += [(worst < limitLag, f"h1 = {key} mm, {name} plate: largest |v_SPH - v_Lagrangian| from 2 us on "
+                                  f"{100 * worst:.2f} % (fails beyond {100 * limitLag:.2f} %)"),
+               (abs(error) < limitGurney, f"h1 = {key} mm, {name} plate: {100 * error:+.2f} % from Gurney at the end "
+                                          f"(fails beyond {100 * limitGurney:.2f} %)")]
+first, last = conservation(case)
+limitE = 1.2 * limits[4]
+checks.append((abs(last["dE/E0"]) < limitE, f"h1 = {key} mm: total energy dE/E0 = {last['dE/E0']:+.2e} "
+                                             f"(fails beyond {limitE:.2e})"))
+sys.exit(report(checks))
