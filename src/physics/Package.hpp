@@ -41,6 +41,8 @@ struct PackageContext {
     double maxCo = 0.3;                    ///< Courant number (controlDict maxCo)
     const Dictionary* materials = nullptr; ///< constant/materialProperties, if the case has one
     const Dictionary* boundaries = nullptr; ///< `boundaries` of constant/sphProperties, if any
+    std::string postProcessing;            ///< the case's postProcessing directory (package logs)
+    std::string startTime;                 ///< the start time directory's name (a log's folder)
 };
 
 template <int D>

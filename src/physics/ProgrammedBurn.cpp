@@ -16,6 +16,22 @@
 ///   restart reads them (a start directory without them, as eraCaseSetup writes, has them
 ///   computed from the positions there).
 ///
+///   Impact initiation by the Held criterion (Held 1968; reference-data.md section 5): with an
+///   `initiation { type held; projectiles (jet); k 35 [mm^3/us^2]; }` entry, an explosive set not
+///   yet lit is tested at every evaluation while particles of a projectile set touch it: closer
+///   than `contactRange` (default 2, the cubic spline's reach) times the mean of the two smoothing
+///   lengths, so that the first test sees the projectile before the impact has slowed it. The
+///   section is the projectile particles within `sampleDepth` (default 4) h behind the foremost
+///   touching one, along their mean approach. The striking velocity v0 is the fastest approach in
+///   the section relative to the touched explosive particles' mean velocity (the incoming jet, not
+///   its tip slowed by the impact); the diameter d is the section's width across v0 plus one
+///   particle spacing (the set's surface; in r-z twice the largest radius plus a spacing, in 3D
+///   twice the largest distance from the section's axis plus a spacing). If v0^2 d >= k the set
+///   is lit at that time from the contact point (the mean position of the touched explosive
+///   particles) and burns from there as from a point detonator. Every evaluation is a row of postProcessing/<package>/<start
+///   time>/held.dat (time, contact point, v0, d, v0^2 d, k, initiated), and the initiation is
+///   logged. A set that the detonators do not light has lightingTime 1e30 (never) until then.
+///
 /// Usage (constant/sphProperties)
 ///   packages
 ///   {
@@ -30,14 +46,22 @@
 ///               face   { type plane; point (0 0 0) [m]; normal (1 0 0); time 1e-6 [s]; }
 ///               seam   { type line; start (0 0 0) [m]; end (0 0.05 0) [m]; }   // time 0
 ///           }
+///           initiation { type held; projectiles (jet); k 35 [mm^3/us^2]; }   // optional
 ///       }
+///   (detonators, initiation or both: a set is lit by whichever comes first)
 ///   }
 
 #include "physics/Package.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <limits>
+#include <memory>
+#include <numbers>
+#include <unordered_map>
 
 namespace era {
 
@@ -52,12 +76,29 @@ public:
         burnWidth_ = dict.getScalarOrDefault("burnWidth", Dimensions::none(), burnWidth_);
         if (!(burnWidth_ > 0) || !std::isfinite(burnWidth_))
             throw Error(str() << "burnWidth must be > 0 (smoothing lengths), not " << burnWidth_, dict.where("burnWidth"));
+        if (const Dictionary* initiation = dict.findDict("initiation")) {
+            initiation->getWord("type", {"held"});
+            if (D == 1) throw Error("Held initiation needs a 2D or 3D case (a jet diameter)", initiation->where("type"));
+            projectiles_ = initiation->get<std::vector<std::string>>("projectiles");
+            if (projectiles_.empty()) throw Error("'projectiles' names no particle set", initiation->where("projectiles"));
+            heldK_ = initiation->getScalar("k", Dimensions::make(0, 3, -2));
+            contactRange_ = initiation->getScalarOrDefault("contactRange", Dimensions::none(), contactRange_);
+            sampleDepth_ = initiation->getScalarOrDefault("sampleDepth", Dimensions::none(), sampleDepth_);
+            if (!(contactRange_ > 0)) throw Error("contactRange must be > 0 (smoothing lengths)", initiation->where("contactRange"));
+            if (!(sampleDepth_ > 0)) throw Error("sampleDepth must be > 0 (smoothing lengths)", initiation->where("sampleDepth"));
+            if (!(heldK_ > 0)) throw Error("k must be > 0 (Held: v0^2 d >= k)", initiation->where("k"));
+            projectilesWhere_ = initiation->where("projectiles");
+            axisymmetric_ = context.geometry == "axisymmetric";
+            logDirectory_ = std::filesystem::path(context.postProcessing.empty() ? "postProcessing" : context.postProcessing) /
+                            name / (context.startTime.empty() ? std::string("0") : context.startTime);
+        }
         const Dictionary* detonators = dict.findDict("detonators");
-        if (!detonators || detonators->dictKeys().empty())
+        if ((!detonators || detonators->dictKeys().empty()) && projectiles_.empty())
             throw Error("programmedBurn needs a 'detonators' dictionary with at least one detonator "
-                        "(type point, line or plane)",
+                        "(type point, line or plane), or an 'initiation' entry",
                         dict.where());
-        for (const auto& key : detonators->dictKeys()) detonators_.push_back(readDetonator(detonators->subDict(key)));
+        if (detonators)
+            for (const auto& key : detonators->dictKeys()) detonators_.push_back(readDetonator(detonators->subDict(key)));
         if (!context.materials)
             throw Error("programmedBurn needs constant/materialProperties (the detonationVelocity of each explosive)",
                         dict.where());
@@ -76,6 +117,10 @@ public:
             if (std::find(names.begin(), names.end(), wanted) == names.end())
                 throw Error(str() << "particle set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
                             where_);
+        for (const auto& wanted : projectiles_)
+            if (std::find(names.begin(), names.end(), wanted) == names.end())
+                throw Error(str() << "projectile set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
+                            projectilesWhere_);
         velocity_.assign(store.sets().size(), 0);
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto& s = store.sets()[k];
@@ -113,6 +158,11 @@ public:
     std::vector<Stage> stages() const override { return {Stage::burn}; }
 
     void run(Stage, ParticleStore<D>& store, double t) override {
+        if (!projectiles_.empty() && t > lastEvaluation_) {
+            lastEvaluation_ = t;
+            for (std::size_t k = 0; k < store.sets().size(); ++k)
+                if (burns(store.sets()[k].name)) testHeld(store, k, t);
+        }
         const auto& lighting = store.scalar("lightingTime");
         const auto& h = store.scalar("h");
         auto& fraction = store.scalar("burnFraction");
@@ -173,7 +223,7 @@ private:
 
     /// The earliest arrival of a straight detonation front at x.
     Real lightingTime(const Vector& x, Real velocity) const {
-        Real earliest = std::numeric_limits<Real>::max();
+        Real earliest = never;
         for (const auto& det : detonators_) {
             Real distance = 0;
             switch (det.type) {
@@ -192,6 +242,140 @@ private:
     }
 
     bool burns(const std::string& set) const { return std::find(sets_.begin(), sets_.end(), set) != sets_.end(); }
+    bool projectile(const std::string& set) const {
+        return std::find(projectiles_.begin(), projectiles_.end(), set) != projectiles_.end();
+    }
+
+    /// The Held test of explosive set k at time t (class description): touching pairs from a grid
+    /// of the explosive's particles, then v0, d, and the lighting if v0^2 d >= k.
+    void testHeld(ParticleStore<D>& store, std::size_t k, double t) {
+        const auto& set = store.sets()[k];
+        auto& lighting = store.scalar("lightingTime");
+        for (Index i = set.begin; i < set.end; ++i)
+            if (lighting[i] < never) return;  // lit already (by a detonator or an earlier impact)
+        const auto& x = store.vector("x");
+        const auto& v = store.vector("v");
+        const auto& h = store.scalar("h");
+        const auto& m = store.scalar("m");
+        const auto& rho = store.scalar("rho");
+        if (set.end == set.begin) return;
+        // the explosive's bounding box, grown by its largest h, and a grid of cells of that size
+        Vector lo = x[set.begin], hi = x[set.begin];
+        Real hMax = 0;
+        for (Index i = set.begin; i < set.end; ++i) {
+            lo = lo.cwiseMin(x[i]);
+            hi = hi.cwiseMax(x[i]);
+            hMax = std::max(hMax, h[i]);
+        }
+        std::vector<Index> candidates;
+        Real hProjectile = 0;
+        for (const auto& s : store.sets())
+            if (projectile(s.name))
+                for (Index j = s.begin; j < s.end; ++j) {
+                    hProjectile = std::max(hProjectile, h[j]);
+                    const Real reach = contactRange_ * 0.5 * (h[j] + hMax);
+                    if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all()) candidates.push_back(j);
+                }
+        if (candidates.empty()) return;
+        const Real cell = contactRange_ * 0.5 * (hMax + hProjectile);
+        auto key = [&](const Vector& p) {
+            long long code = 0;
+            for (int c = 0; c < D; ++c) code = code * 2000003 + static_cast<long long>(std::floor((p[c] - lo[c]) / cell)) + 1000000;
+            return code;
+        };
+        std::unordered_map<long long, std::vector<Index>> grid;
+        for (Index i = set.begin; i < set.end; ++i) grid[key(x[i])].push_back(i);
+        std::vector<Index> touching;
+        std::vector<char> touched(set.end - set.begin, 0);
+        for (Index j : candidates) {
+            bool touches = false;
+            const Vector base = x[j];
+            for (int n = 0; n < (D == 2 ? 9 : 27); ++n) {
+                Vector offset;
+                int code = n;
+                for (int c = 0; c < D; ++c) {
+                    offset[c] = (code % 3 - 1) * cell;
+                    code /= 3;
+                }
+                const auto it = grid.find(key(base + offset));
+                if (it == grid.end()) continue;
+                for (Index i : it->second)
+                    if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
+                        touches = true;
+                        touched[i - set.begin] = 1;
+                    }
+            }
+            if (touches) touching.push_back(j);
+        }
+        if (touching.empty()) return;
+        // the contact point and the target's velocity: the touched explosive particles' means
+        Vector vJet = Vector::Zero(), vTarget = Vector::Zero(), contact = Vector::Zero();
+        Real mJet = 0, mTarget = 0;
+        for (Index j : touching) vJet += m[j] * v[j], mJet += m[j];
+        for (Index i = set.begin; i < set.end; ++i)
+            if (touched[i - set.begin]) vTarget += m[i] * v[i], contact += m[i] * x[i], mTarget += m[i];
+        vTarget /= mTarget;
+        contact /= mTarget;
+        const Vector approach = vJet / mJet - vTarget;
+        if (!(approach.norm() > 0)) return;
+        const Vector along = approach.normalized();
+        // the section: the projectile particles within sampleDepth h behind the foremost touching one
+        Real front = -great;
+        for (Index j : touching) front = std::max(front, x[j].dot(along));
+        std::vector<Index> section;
+        for (const auto& s : store.sets())
+            if (projectile(s.name))
+                for (Index j = s.begin; j < s.end; ++j) {
+                    const Real behind = front - x[j].dot(along);
+                    if (behind >= -0.5 * h[j] && behind <= sampleDepth_ * h[j]) section.push_back(j);
+                }
+        // v0: the fastest approach in the section (the incoming jet, not its tip slowed by the
+        // impact); d: the section's width across v0 plus one particle spacing
+        Real v0 = 0, spacing = 0, across = 0;
+        Vector centre = Vector::Zero();
+        for (Index j : section) v0 = std::max(v0, (v[j] - vTarget).dot(along)), centre += x[j];
+        centre /= static_cast<Real>(section.size());
+        for (Index j : section) {
+            const Vector lateral = (x[j] - centre) - (x[j] - centre).dot(along) * along;
+            across = std::max(across, 2 * (axisymmetric_ ? std::abs(x[j][0]) : lateral.norm()));
+            const Real area = axisymmetric_ ? m[j] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[j][0]), 0.25 * h[j]))
+                                            : m[j];
+            spacing += std::pow(area / rho[j], 1.0 / D);
+        }
+        spacing /= static_cast<Real>(section.size());
+        Real d = across + spacing;  // r-z: twice the largest radius; 3D: twice the largest distance from the axis
+        if constexpr (D == 2) {
+            if (!axisymmetric_) {  // planar: the width across v0
+                Real low = great, high = -great;
+                const Vector normal(-along[1], along[0]);
+                for (Index j : section) low = std::min(low, x[j].dot(normal)), high = std::max(high, x[j].dot(normal));
+                d = high - low + spacing;
+            }
+        }
+        const Real criterion = v0 * v0 * d;
+        const bool initiated = criterion >= heldK_;
+        writeHeld(t, contact, v0, d, criterion, initiated);
+        if (!initiated) return;
+        std::cout << "programmedBurn: Held initiation of set '" << set.name << "' at t = " << t << " s, x = ("
+                  << contact.transpose() << ") m: v0 = " << v0 << " m/s, d = " << d << " m, v0^2 d = " << criterion
+                  << " m^3/s^2 >= k = " << heldK_ << std::endl;
+        for (Index i = set.begin; i < set.end; ++i)
+            lighting[i] = std::min(lighting[i], t + (x[i] - contact).norm() / velocity_[k]);
+    }
+
+    void writeHeld(double t, const Vector& contact, Real v0, Real d, Real criterion, bool initiated) {
+        if (!heldLog_) {
+            std::filesystem::create_directories(logDirectory_);
+            heldLog_ = std::make_unique<std::ofstream>(logDirectory_ / "held.dat", std::ios::out | std::ios::trunc);
+            if (!*heldLog_) throw Error(str() << "cannot write " << (logDirectory_ / "held.dat").string());
+            *heldLog_ << "# Held criterion (v0^2 d >= k), SI units\n# Time\tx\ty\tz\tv0\td\tv0^2d\tk\tinitiated\n";
+            heldLog_->precision(10);
+        }
+        const Vector3 c = toVector3<D>(contact);
+        *heldLog_ << t << '\t' << c[0] << '\t' << c[1] << '\t' << c[2] << '\t' << v0 << '\t' << d << '\t' << criterion
+                  << '\t' << heldK_ << '\t' << (initiated ? 1 : 0) << '\n';
+        heldLog_->flush();
+    }
 
     std::vector<std::string> sets_;
     SourceLocation where_;
@@ -199,6 +383,16 @@ private:
     std::vector<Detonator> detonators_;
     const Dictionary* materials_ = nullptr;
     std::vector<Real> velocity_;  ///< detonationVelocity of each set (0: not burning)
+    static constexpr Real never = 1e30;  ///< the lighting time of a particle nothing has lit
+    std::vector<std::string> projectiles_;  ///< Held initiation: the striking sets (none: no test)
+    Real heldK_ = 0;
+    Real contactRange_ = 2;  ///< touching: closer than contactRange (h_i + h_j)/2 (the cubic spline's reach)
+    Real sampleDepth_ = 4;   ///< the section behind the front that gives v0 and d, in h
+    SourceLocation projectilesWhere_;
+    bool axisymmetric_ = false;
+    std::filesystem::path logDirectory_;
+    std::unique_ptr<std::ofstream> heldLog_;
+    double lastEvaluation_ = -great;
 };
 
 ERA_REGISTER_DIMS(Package, ProgrammedBurn, "programmedBurn")

@@ -124,7 +124,8 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     PackageContext context{case_.startInfo.geometry, time_.maxCo(),
                            fs::exists(case_.layout.constant("materialProperties")) ? &case_.materialProperties
                                                                                    : nullptr,
-                           case_.sphProperties.findDict("boundaries")};
+                           case_.sphProperties.findDict("boundaries"), case_.layout.postProcessing().string(),
+                           time_.startTimeName()};
     if (case_.sphProperties.found("boundaries") && !context.boundaries)
         throw Error("'boundaries' must be a dictionary of boundaries: boundaries { left { type wall; ... } }",
                     case_.sphProperties.where("boundaries"));

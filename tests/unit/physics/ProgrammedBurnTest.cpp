@@ -2,6 +2,8 @@
 // Programmed burn: the lighting time of every particle is the earliest straight-line arrival from
 // point, line and plane detonators; the burn fraction ramps over burnWidth smoothing lengths and
 // never falls; it scales the pressure of the explosive sets only; bad input names the entry.
+// Held initiation: a flat-ended rod of known width and speed touching a block lights it from the
+// contact point exactly when v^2 d >= k, and the log holds the v0 and d it estimated.
 
 #include "physics/Package.hpp"
 
@@ -9,7 +11,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 using namespace era;
 
@@ -121,4 +126,115 @@ TEST(ProgrammedBurn, badInputNamesTheEntry) {
               std::string::npos);
     EXPECT_NE(message("sets (charge); burnWidth 0; " + det).find("burnWidth must be > 0"), std::string::npos);
     EXPECT_NE(message("sets (charge); " + det, materialText, 0).find("give the body `e`"), std::string::npos);
+}
+
+namespace {
+
+using Vec = Dim<2>::Vector;
+
+/// A block `charge` of 10 x 10 particles in [0, 1]^2 (spacing 0.1, h 0.13) and a rod `jet` of
+/// 3 x 4 particles 0.3 wide above it, its lowest row 0.1 above the block's top row, moving down
+/// at `speed`; m = rho dx^2, rho = 1.
+struct HeldCase {
+    HeldCase(Real speed, const std::filesystem::path& output)
+        : materialDict(Dictionary::readString(materialText, "materialProperties")) {
+        for (const char* f : {"h", "e", "p", "m", "rho"}) store.addScalarField(f, Dimensions::none());
+        store.addVectorField("x", Dimensions::length());
+        store.addVectorField("v", Dimensions::velocity());
+        PackageContext context;
+        context.materials = &materialDict;
+        context.postProcessing = output.string();
+        context.startTime = "0";
+        package = Package<2>::New("burn",
+                                  Dictionary::readString("type programmedBurn; sets (charge); initiation { type held; projectiles (jet); "
+                                                         "k 3.5e4 [m^3/s^2]; }",
+                                                         "sphProperties"),
+                                  context);
+        package->registerFields(store, evolved);
+        store.addSet("charge", "explosive", 100);
+        store.addSet("jet", "inert", 12);
+        for (Index i = 0; i < 112; ++i) {
+            if (i < 100) store.vector("x")[i] << 0.1 * (i % 10) + 0.05, 0.1 * (i / 10) + 0.05;
+            else store.vector("x")[i] << 0.35 + 0.1 * ((i - 100) % 3), 1.05 + 0.1 * ((i - 100) / 3);
+            store.vector("v")[i] = i < 100 ? Vec(0, 0) : Vec(0, -speed);
+            store.scalar("h")[i] = 0.13;
+            store.scalar("e")[i] = 4e6;
+            store.scalar("m")[i] = 0.01;
+            store.scalar("rho")[i] = 1;
+        }
+        package->initialise(store);
+    }
+    Dictionary materialDict;
+    ParticleStore<2> store;
+    EvolvedFields evolved;
+    std::unique_ptr<Package<2>> package;
+};
+
+std::vector<std::vector<double>> heldRows(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        rows.emplace_back(std::istream_iterator<double>(words), std::istream_iterator<double>());
+    }
+    return rows;
+}
+
+}  // namespace
+
+// v0^2 d = 400^2 x 0.3 = 4.8e4 >= 3.5e4 lights the block from the contact point, the mean of the
+// block's particles within the contact range (2 h) of the rod; 300 m/s (2.7e4) does not, and
+// leaves it unlit.
+TEST(ProgrammedBurn, heldCriterionLightsAtTheContactExactlyWhenItHolds) {
+    const auto output = std::filesystem::temp_directory_path() / "eraHeldTest";
+    for (const Real speed : {400.0, 300.0}) {
+        std::filesystem::remove_all(output);
+        HeldCase c(speed, output);
+        const auto& lighting = c.store.scalar("lightingTime");
+        for (Index i = 0; i < 100; ++i) EXPECT_EQ(lighting[i], 1e30) << "no detonator: unlit";
+        const double t = 1e-6;
+        const auto& x = c.store.vector("x");
+        Vec contact = Vec::Zero();
+        int touched = 0;
+        for (Index i = 0; i < 100; ++i) {
+            bool near = false;
+            for (Index j = 100; j < 112; ++j) near = near || (x[i] - x[j]).norm() < 0.26;
+            if (near) contact += x[i], ++touched;
+        }
+        contact /= touched;
+        c.package->run(Stage::burn, c.store, t);
+        const auto rows = heldRows(output / "burn" / "0" / "held.dat");
+        ASSERT_EQ(rows.size(), 1u);
+        const auto& row = rows[0];  // t, x, y, z, v0, d, v0^2 d, k, initiated
+        EXPECT_DOUBLE_EQ(row[0], t);
+        EXPECT_NEAR(row[1], 0.45, 1e-12) << "symmetric about the rod";
+        EXPECT_NEAR(row[2], contact[1], 1e-9) << "(the log has 10 digits)";
+        EXPECT_NEAR(row[4], speed, 1e-9) << "v0";
+        EXPECT_NEAR(row[5], 0.3, 1e-12) << "d: the rod's width";
+        EXPECT_NEAR(row[6], speed * speed * 0.3, 1e-6);
+        EXPECT_EQ(row[7], 3.5e4);
+        const bool holds = speed * speed * 0.3 >= 3.5e4;
+        EXPECT_EQ(row[8], holds ? 1 : 0);
+        for (Index i = 0; i < 100; ++i) {
+            const Real expected = holds ? t + (x[i] - contact).norm() / 8000 : 1e30;
+            EXPECT_NEAR(lighting[i], expected, 1e-15 * std::max<Real>(1, expected)) << i;
+        }
+        c.package->run(Stage::burn, c.store, t);  // the same time (a second stage): no second test
+        EXPECT_EQ(heldRows(output / "burn" / "0" / "held.dat").size(), 1u);
+    }
+    std::filesystem::remove_all(output);
+}
+
+TEST(ProgrammedBurn, heldInputErrors) {
+    EXPECT_NE(message("sets (charge); initiation { type held; projectiles (rod); k 35 [mm^3/us^2]; }")
+                  .find("projectile set 'rod' does not exist"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); initiation { type held; projectiles (liner); k 0; }").find("k must be > 0"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); initiation { type held; projectiles (liner); k 35 [m/s]; }").find("k"),
+              std::string::npos);
+    EXPECT_NE(message("sets (charge); initiation { type lee; projectiles (liner); k 35; }").find("held"),
+              std::string::npos);
+    EXPECT_EQ(message("sets (charge); initiation { type held; projectiles (liner); k 35 [mm^3/us^2]; }"), "");
 }
