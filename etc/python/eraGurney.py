@@ -12,6 +12,12 @@ def open_faced(MC):
     return ((1 + (1 + 2 * MC) ** 3) / (6 * (1 + MC)) + MC) ** -0.5
 
 
+def symmetric(MC_half):
+    """V / sqrt(2E) of each plate M of a symmetric sandwich, C_half the charge per plate (the
+    half domain with a symmetry plane)."""
+    return (MC_half + 1.0 / 3.0) ** -0.5
+
+
 def asymmetric(MC, NC):
     """(V_M, V_N) / sqrt(2E) of a flyer M and a back plate N on both sides of a charge C (the ERA
     sandwich): A = (1 + 2M/C) / (1 + 2N/C), V_M = [(1 + A^3) / (3 (1 + A)) + (N/C) A^2 + M/C]^(-1/2),

@@ -9,7 +9,8 @@ velocity against a 1-D Lagrangian hydro run").
 Per step: nodal forces from the jump of p + q, u += dt f / m_node, x += dt u, the new cell
 volumes, and e -= (p_mean + q) dV with p_mean the mean of p before and after (a predictor with
 the old energy): second order and conservative to the time step. The artificial viscosity is
-q = rho (c_q^2 du^2 - c_l c du) in compression. The outer faces are free (p = 0 beyond).
+q = rho (c_q^2 du^2 - c_l c du) in compression. The outer faces are free (p = 0 beyond), or the
+left one a rigid wall.
 """
 import numpy as np
 
@@ -43,9 +44,11 @@ class Layer:
         self.soundSpeed, self.e0, self.detonationVelocity = soundSpeed, e0, detonationVelocity
 
 
-def run(layers, start, detonatorAt, tEnd, sampleTimes, burnWidth=1.5 * 1.3, cq=2.0, cl=1.0, courant=0.3):
+def run(layers, start, detonatorAt, tEnd, sampleTimes, burnWidth=1.5 * 1.3, cq=2.0, cl=1.0, courant=0.3,
+        leftWall=False):
     """Layers from left to right, the first starting at x = `start`; a plane detonator at
-    x = `detonatorAt` at t = 0 (burnWidth in cells: eraSPH's burnWidth 1.5 times h = 1.3 dx).
+    x = `detonatorAt` at t = 0 (burnWidth in cells: eraSPH's burnWidth 1.5 times h = 1.3 dx);
+    `leftWall`: the left face is a rigid wall (a symmetry plane) instead of free.
     Returns, at each sample time, t and the mass-averaged velocity of each inert layer."""
     x, m, e, cref, lit, D, which = [start], [], [], [], [], [], []
     for k, layer in enumerate(layers):
@@ -91,6 +94,8 @@ def run(layers, start, detonatorAt, tEnd, sampleTimes, burnWidth=1.5 * 1.3, cq=2
             force[1:-1] = sigma[:-1] - sigma[1:]
             force[0], force[-1] = -sigma[0], sigma[-1]
             u = u + dt * force / mNode
+            if leftWall:
+                u[0] = 0.0
             x = x + dt * u
             volume = 1 / rho
             rho = m / (x[1:] - x[:-1])

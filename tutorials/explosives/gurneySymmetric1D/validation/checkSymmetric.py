@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""The symmetric Gurney sandwich as a half domain (reference-data.md section 4): the plate's
+mass-averaged velocity (postProcessing/plateVelocity) against the 1D Lagrangian run of the same
+slabs with the same rigid mid-plane (etc/python/eraLagrangian1D.py, twice the SPH resolution)
+over the whole history, and against Gurney's (M/C_half + 1/3)^(-1/2) sqrt(2E) with
+M/C_half = 2.565 and sqrt(2E) = 2.70 km/s: 1586 m/s (Uintah's regression value) at the end.
+
+    checkSymmetric.py CASE
+"""
+import os
+import sys
+
+import numpy as np
+
+from eraGurney import compare, plate_history, symmetric
+from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
+from eraValidation import conservation, report
+
+case = os.path.abspath(sys.argv[1])
+GURNEY = 2700 * symmetric(7830 * 2.2498e-3 / (1717 * 4e-3))
+t, v = plate_history(case, "plateVelocity")
+samples = np.arange(0, t[-1] * (1 + 1e-12), 0.5e-6)
+lagrangian = run([Layer(4e-3, 400, 1717, jwl(1717, 524.2e9, 7.678e9, 4.2, 1.1, 0.34), 5000,
+                        e0=8.5e9 / 1717, detonationVelocity=7980),
+                  Layer(2.2498e-3, 225, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 4568)],
+                 start=0.0, detonatorAt=0.0, tEnd=t[-1], sampleTimes=samples, leftWall=True)
+worst, end, vSph = compare(t, v, samples, lagrangian[:, 1])
+gurney = vSph[-1] / GURNEY - 1
+print(f"plate velocity at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D {lagrangian[-1, 1]:.1f} m/s "
+      f"({100 * end:+.2f} %); Gurney {GURNEY:.1f} m/s ({100 * gurney:+.2f} %)")
+print("     t (us) / SPH / Lagrangian (m/s): " +
+      "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::8], vSph[::8], lagrangian[::8, 1])))
+# measured (README.md): the largest difference from 2 us on 0.68 %, Gurney +0.24 %, dE/E0 +1.13e-4;
+# limits 1.2x (Gurney: 0.5 points above)
+first, last = conservation(case)
+checks = [(worst < 0.0082, f"largest |v_SPH - v_Lagrangian| from 2 us on {100 * worst:.2f} % (fails beyond 0.82 %)"),
+          (abs(gurney) < 0.0074, f"final velocity {100 * gurney:+.2f} % from Gurney's 1586 m/s (fails beyond 0.74 %)"),
+          (abs(last["dE/E0"]) < 1.36e-4, f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond 1.36e-4)")]
+sys.exit(report(checks))
