@@ -9,7 +9,14 @@
 ///       F_i = min(1, (t - t_l,i) D / (burnWidth h_i)),
 ///   never decreasing, and in the `burn` stage (after the equation of state) its pressure becomes
 ///   F_i p(rho_i, e_i) of the products' equation of state (JWL, or a gamma law). The unreacted
-///   explosive carries no pressure. The explosive's chemical energy is its initial internal
+///   explosive carries no pressure, so the front compresses the particles just ahead of it
+///   without resistance; within one burn width of the front (t > t_l,i - burnWidth h_i / D) the
+///   compression burns them too, F_i >= (1 - rho0/rho_i) / (1 - V_CJ), V_CJ = gamma/(gamma + 1),
+///   gamma = rho0 D^2 / P_CJ - 1 (the beta burn of LS-DYNA's high-explosive burn), for a
+///   material that gives rho0 and cjPressure: without it the CJ spike of a Comp B slab grows to
+///   +28 % of P_CJ over 800 particles of run (explosives/compBSlab1D), with it +3.8 %. Far from
+///   the front compression burns nothing, so a shock alone does not light a charge (the Held
+///   initiation below decides that). The explosive's chemical energy is its initial internal
 ///   energy (the body's `e`: E0/rho0 for a JWL set), so the total energy of the conservation
 ///   function object includes it and is conserved through the burn. The lighting times and burn
 ///   fractions are fields (lightingTime, burnFraction), written to the time directories: a
@@ -122,6 +129,8 @@ public:
                 throw Error(str() << "projectile set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
                             projectilesWhere_);
         velocity_.assign(store.sets().size(), 0);
+        rho0_.assign(store.sets().size(), 0);
+        cjVolume_.assign(store.sets().size(), 0);
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
@@ -134,6 +143,13 @@ public:
             velocity_[k] = material->getScalar("detonationVelocity", Dimensions::velocity());
             if (!(velocity_[k] > 0))
                 throw Error("detonationVelocity must be > 0", material->where("detonationVelocity"));
+            if (material->found("cjPressure") && material->found("rho0")) {
+                // the CJ relative volume V_CJ = gamma / (gamma + 1), gamma = rho0 D^2 / P_CJ - 1
+                const Real rho0 = material->getScalar("rho0", Dimensions::density());
+                const Real gamma = rho0 * velocity_[k] * velocity_[k] / material->getScalar("cjPressure", Dimensions::pressure()) - 1;
+                rho0_[k] = rho0;
+                cjVolume_[k] = gamma / (gamma + 1);
+            }
         }
         auto& lighting = store.scalar("lightingTime");
         const auto& fraction = store.scalar("burnFraction");
@@ -170,10 +186,14 @@ public:
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
-            const Real velocity = velocity_[k];
+            const Real velocity = velocity_[k], rho0 = rho0_[k], cjVolume = cjVolume_[k];
+            const auto& rho = store.scalar("rho");
 #pragma omp parallel for schedule(static)
             for (Index i = s.begin; i < s.end; ++i) {
-                const Real F = std::clamp<Real>((t - lighting[i]) * velocity / (burnWidth_ * h[i]), 0, 1);
+                const Real ramp = (t - lighting[i]) * velocity / (burnWidth_ * h[i]);
+                Real F = std::clamp<Real>(ramp, 0, 1);
+                // within one burn width of the front, compression burns too (beta burn)
+                if (cjVolume > 0 && ramp > -1) F = std::max(F, std::clamp<Real>((1 - rho0 / rho[i]) / (1 - cjVolume), 0, 1));
                 fraction[i] = std::max(fraction[i], F);
                 p[i] *= fraction[i];
             }
@@ -383,6 +403,7 @@ private:
     std::vector<Detonator> detonators_;
     const Dictionary* materials_ = nullptr;
     std::vector<Real> velocity_;  ///< detonationVelocity of each set (0: not burning)
+    std::vector<Real> rho0_, cjVolume_;  ///< rho0 and the CJ relative volume (0: no compression burn)
     static constexpr Real never = 1e30;  ///< the lighting time of a particle nothing has lit
     std::vector<std::string> projectiles_;  ///< Held initiation: the striking sets (none: no test)
     Real heldK_ = 0;

@@ -4,7 +4,7 @@ time, against the exact plane detonation of its JWL products (etc/python/eraDeto
 CJ state (D, P_CJ, u_CJ, where the Rayleigh line touches the Hugoniot) and the Taylor wave along
 the CJ isentrope down to rest at the wall. Errors as explosives/maderDetonation1D: L1 of p, u,
 rho over 0 < x < 0.95 D t (normalised by P_CJ, u_CJ, rho_CJ), the plateau pressure over
-0.1 < x/(D t) < 0.4, the peak pressure (reported), the front (F = 1/2) and the total energy.
+0.1 < x/(D t) < 0.4, the peak pressure against P_CJ, the front (F = 1/2) and the total energy.
 
     checkSlab.py CASE
 """
@@ -21,10 +21,11 @@ STATE = jwl(RHO0, 524.2e9, 7.678e9, 4.2, 1.1, 0.34)  # etc/materials/composition
 CJ = chapman_jouguet(STATE, RHO0, 8.5e9 / RHO0)
 WAVE = taylor_wave(STATE, CJ)
 D = 7980.0  # the programmed burn's detonationVelocity (CJ: 7979.85 m/s)
-# measured (README.md) at 2.5 us (the larger errors; 5 us: 0.0008, 0.0012, 0.0006, +0.03 %, -0.83 h):
-# L1(p)/P_CJ 0.0017, L1(u)/u_CJ 0.0027, L1(rho)/rho_CJ 0.0011, plateau +0.06 %, front -0.93 h,
-# dE/E0 +8.9e-5; limits about 1.2x
-LIMITS = {"L1(p)": 0.0021, "L1(u)": 0.0033, "L1(rho)": 0.0014, "plateau": 0.0008, "front": 1.2, "energy": 1.07e-4}
+# measured (README.md) at 2.5 us (the larger errors; 5 us: 0.0010, 0.0014, 0.0006, +0.05 %,
+# -0.17 h): L1(p)/P_CJ 0.0019, L1(u)/u_CJ 0.0030, L1(rho)/rho_CJ 0.0012, plateau +0.09 %, front
+# -0.20 h, the peak +3.8 % of P_CJ at 5 us (the task's target: 10 %), dE/E0 +4.9e-5; limits about 1.2x
+LIMITS = {"L1(p)": 0.0023, "L1(u)": 0.0036, "L1(rho)": 0.0015, "plateau": 0.0011, "front": 0.5, "peak": 0.046,
+          "energy": 5.9e-5}
 
 case = os.path.abspath(sys.argv[1])
 print(f"exact: D {CJ['D']:.2f} m/s, P_CJ {CJ['p'] / 1e9:.4f} GPa, u_CJ {CJ['u']:.1f} m/s, rho_CJ {CJ['rho']:.1f} "
@@ -51,7 +52,10 @@ for path in frames(case, "charge")[1:]:
                (l1rho < LIMITS["L1(rho)"], f"{label}: L1(rho)/rho_CJ {l1rho:.4f} (fails beyond {LIMITS['L1(rho)']})"),
                (abs(plateauError) < LIMITS["plateau"],
                 f"{label}: plateau pressure {100 * plateauError:+.2f} % (fails beyond {100 * LIMITS['plateau']:.2f} %)"),
-               (abs(frontError) < LIMITS["front"], f"{label}: front {frontError:+.2f} h (fails beyond {LIMITS['front']} h)")]
+               (abs(frontError) < LIMITS["front"], f"{label}: front {frontError:+.2f} h (fails beyond {LIMITS['front']} h)"),
+               (abs(f["p"].max() / CJ["p"] - 1) < LIMITS["peak"],
+                f"{label}: peak pressure {100 * (f['p'].max() / CJ['p'] - 1):+.1f} % of P_CJ (fails beyond "
+                f"{100 * LIMITS['peak']:.1f} %)")]
 first, last = conservation(case)
 checks.append((abs(last["dE/E0"]) < LIMITS["energy"], f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond "
                                                        f"{LIMITS['energy']:.1e})"))

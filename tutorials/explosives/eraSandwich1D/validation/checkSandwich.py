@@ -27,7 +27,7 @@ key = f"{1e3 * h1:.0f}"
 # measured (README.md) per h1 in mm: largest difference from the Lagrangian run (upper, lower),
 # difference from Gurney at 20 us (upper, lower), dE/E0; limits 1.2x (at least 0.2 points above
 # for the Lagrangian difference, 0.5 points for Gurney's)
-MEASURED = {"2": (0.0080, 0.0076, 0.0137, 0.0334, 1.19e-4), "6": (0.0078, 0.0112, 0.0034, 0.0219, 1.19e-4)}
+MEASURED = {"2": (0.0080, 0.0073, 0.0145, 0.0338, 8.1e-5), "6": (0.0076, 0.0106, 0.0037, 0.0220, 8.1e-5)}
 if key not in MEASURED:
     sys.exit(f"checkSandwich.py: no measured thresholds for h1 = {key} mm (measured: {', '.join(MEASURED)})")
 

@@ -47,8 +47,8 @@ print("     t (us) / SPH / Lagrangian (m/s): " +
       "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::4], vSph[::4], vLag[::4])))
 if strength:
     sys.exit(0)
-# measured (README.md): the largest difference from 2 us on is the final one, -0.91 % (-0.25 % at
-# twice the resolution), Gurney +5.46 % at 20 us, dE/E0 +1.12e-4 (the time integration of the
+# measured (README.md): the largest difference from 2 us on is the final one, -0.93 % (-0.25 % at
+# twice the resolution), Gurney +5.44 % at 20 us, dE/E0 +7.4e-5 (the time integration of the
 # burn's pressure ramp); limits about 1.2x
 first, last = conservation(case)
 checks = [
@@ -56,6 +56,6 @@ checks = [
                     "(fails beyond 1.1 %)"),
     (abs(end) < 0.011, f"final velocity {100 * end:+.2f} % from the Lagrangian run (fails beyond 1.1 %)"),
     (abs(gurney) < 0.065, f"final velocity {100 * gurney:+.2f} % from Gurney's 1356 m/s (fails beyond 6.5 %)"),
-    (abs(last["dE/E0"]) < 1.35e-4, f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond 1.35e-4)"),
+    (abs(last["dE/E0"]) < 9e-5, f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond 9e-5)"),
 ]
 sys.exit(report(checks))

@@ -30,10 +30,10 @@ print(f"plate velocity at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangi
       f"({100 * end:+.2f} %); Gurney {GURNEY:.1f} m/s ({100 * gurney:+.2f} %)")
 print("     t (us) / SPH / Lagrangian (m/s): " +
       "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::8], vSph[::8], lagrangian[::8, 1])))
-# measured (README.md): the largest difference from 2 us on 0.68 %, Gurney +0.24 %, dE/E0 +1.13e-4;
+# measured (README.md): the largest difference from 2 us on 0.64 %, Gurney +0.20 %, dE/E0 +7.5e-5;
 # limits 1.2x (Gurney: 0.5 points above)
 first, last = conservation(case)
-checks = [(worst < 0.0082, f"largest |v_SPH - v_Lagrangian| from 2 us on {100 * worst:.2f} % (fails beyond 0.82 %)"),
-          (abs(gurney) < 0.0074, f"final velocity {100 * gurney:+.2f} % from Gurney's 1586 m/s (fails beyond 0.74 %)"),
-          (abs(last["dE/E0"]) < 1.36e-4, f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond 1.36e-4)")]
+checks = [(worst < 0.0077, f"largest |v_SPH - v_Lagrangian| from 2 us on {100 * worst:.2f} % (fails beyond 0.77 %)"),
+          (abs(gurney) < 0.007, f"final velocity {100 * gurney:+.2f} % from Gurney's 1586 m/s (fails beyond 0.70 %)"),
+          (abs(last["dE/E0"]) < 9e-5, f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond 9e-5)")]
 sys.exit(report(checks))

@@ -8,7 +8,8 @@ Taylor wave of the gamma = 3 products (u - c = -D/2 along it) down to rest at x 
     x > D t:            the unburnt explosive at rest, rho0 = 1875 kg/m^3, p = 0,
 with c_CJ = 3D/4, u_CJ = D/4, rho_CJ = 2500 kg/m^3. Errors: L1 of p, u and rho over
 0 < x < 0.95 D t (normalised by P_CJ, u_CJ and rho_CJ), the plateau's mean pressure over
-0.1 < x/(D t) < 0.4, the peak pressure, and the front (the last particle with F > 0.5) against D t.
+0.1 < x/(D t) < 0.4, the peak pressure against P_CJ, and the front (the last particle with F > 0.5)
+against D t.
 
     checkMader.py CASE [-report]
 """
@@ -22,11 +23,12 @@ from eraValidation import conservation, frames, read_vtp, report
 D, PCJ, RHO_CJ = 8000.0, 30e9, 2500.0
 C_CJ, U_CJ = 0.75 * D, 0.25 * D
 
-# measured (README.md) at t = 2.5 us (the larger errors; 5 us: 0.0007, 0.0015, 0.0009, -0.02 %,
-# -0.95 h): L1(p)/P_CJ 0.0018, L1(u)/u_CJ 0.0034, L1(rho)/rho_CJ 0.0019, plateau +0.03 %, front
-# -0.97 h (F = 0.5 lags the lighting front by 0.75 h by definition), dE/E0 +8.7e-5 (the time
-# integration of the burn's pressure ramp: 1.1e-5 at maxCo 0.15); limits about 1.2x
-LIMITS = {"L1(p)": 0.0022, "L1(u)": 0.0041, "L1(rho)": 0.0023, "plateau": 0.0005, "front": 1.2, "energy": 1.05e-4}
+# measured (README.md) at t = 2.5 us (the larger errors; 5 us: 0.0009, 0.0018, 0.0011, +0.01 %,
+# -0.20 h): L1(p)/P_CJ 0.0020, L1(u)/u_CJ 0.0036, L1(rho)/rho_CJ 0.0021, plateau +0.13 %, front
+# -0.22 h (F = 1/2 where the front's compression burns), the peak +4.4 % of P_CJ at 5 us (the
+# task's target: 10 %), dE/E0 +5.1e-5 (the time integration of the burn's ramp); limits about 1.2x
+LIMITS = {"L1(p)": 0.0024, "L1(u)": 0.0043, "L1(rho)": 0.0025, "plateau": 0.0016, "front": 0.5, "peak": 0.053,
+          "energy": 6.2e-5}
 
 
 def exact(x, t):
@@ -65,9 +67,12 @@ for path in frames(case, "charge")[1:]:
                 f"t = {1e6 * t:.2f} us: plateau pressure {100 * plateauError:+.2f} % (fails beyond "
                 f"{100 * LIMITS['plateau']:.1f} %)"),
                (abs(frontError) < LIMITS["front"],
-                f"t = {1e6 * t:.2f} us: front {frontError:+.2f} h from D t (fails beyond {LIMITS['front']} h)")]
+                f"t = {1e6 * t:.2f} us: front {frontError:+.2f} h from D t (fails beyond {LIMITS['front']} h)"),
+               (abs(f["p"].max() / PCJ - 1) < LIMITS["peak"],
+                f"t = {1e6 * t:.2f} us: peak pressure {100 * (f['p'].max() / PCJ - 1):+.1f} % of P_CJ (fails beyond "
+                f"{100 * LIMITS['peak']:.1f} %)")]
 energy = conservation(case)
 dE = energy[-1]["dE/E0"]
 checks.append((abs(dE) < LIMITS["energy"], f"total energy dE/E0 = {dE:+.2e} (chemical energy included; fails "
-                                            f"beyond {LIMITS['energy']:.0e})"))
+                                            f"beyond {LIMITS['energy']:.1e})"))
 sys.exit(0 if "-report" in sys.argv else report(checks))
