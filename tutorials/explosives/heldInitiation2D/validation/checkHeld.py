@@ -5,7 +5,7 @@ evaluation's v0 and d against the rod's set-up speed and width, and the outcome 
 v^2 d >= k; from the last frame: a lit charge burns (the farthest burnt particle against
 each particle lit at t_init + r/D from the contact point), an unlit one has no lit particle.
 
-    checkHeld.py CASE SPEED
+    checkHeld.py CASE SPEED [WIDTH]   (m/s, m; the width 2e-3 by default)
 """
 import os
 import sys
@@ -15,12 +15,13 @@ import numpy as np
 from eraValidation import frames, read_vtp, report
 
 case, speed = os.path.abspath(sys.argv[1]), float(sys.argv[2])
-WIDTH, K, D = 2e-3, 35e-9 / 1e-12, 7980.0
+WIDTH = float(sys.argv[3]) if len(sys.argv) > 3 else 2e-3
+K, D = 35e-9 / 1e-12, 7980.0
 rows = np.atleast_2d(np.loadtxt(os.path.join(case, "postProcessing", "programmedBurn", "0", "held.dat")))
 t0, xc, yc, v0, d, crit, k, lit = rows[0, [0, 1, 2, 4, 5, 6, 7, 8]]
 expected = speed ** 2 * WIDTH >= K
 print(f"{len(rows)} evaluation(s); the first at t = {1e9 * t0:.1f} ns, contact ({1e3 * xc:.3f}, {1e3 * yc:.3f}) mm: "
-      f"v0 {v0:.1f} m/s (rod {speed:.0f}), d {1e3 * d:.4f} mm (rod 2), v0^2 d {crit * 1e-3:.2f} mm^3/us^2 "
+      f"v0 {v0:.1f} m/s (rod {speed:.0f}), d {1e3 * d:.4f} mm (rod {1e3 * WIDTH:g}), v0^2 d {crit * 1e-3:.2f} mm^3/us^2 "
       f"(k {k * 1e-3:.0f}): {'initiated' if lit else 'not initiated'}")
 start = read_vtp(frames(case, "charge")[0], ["id"])
 f = read_vtp(frames(case, "charge")[-1], ["burnFraction", "lightingTime", "id"])
@@ -28,7 +29,7 @@ x0 = start["x"][np.argsort(start["id"])]
 order = np.argsort(f["id"])
 lighting, burnt = f["lightingTime"][order], f["burnFraction"][order] > 0.5
 checks = [(abs(v0 / speed - 1) < 1e-3, f"v0 {v0:.2f} m/s within 0.1 % of the rod's {speed:.0f} m/s (measured: exact)"),
-          (abs(d / WIDTH - 1) < 1e-3, f"d {1e3 * d:.4f} mm within 0.1 % of the rod's 2 mm (measured: exact)"),
+          (abs(d / WIDTH - 1) < 1e-3, f"d {1e3 * d:.4f} mm within 0.1 % of the rod's {1e3 * WIDTH:g} mm (measured: exact)"),
           (bool(lit) == expected, f"{'initiated' if lit else 'not initiated'} on the first evaluation, as v^2 d "
                                   f"{'>=' if expected else '<'} k")]
 if expected:
