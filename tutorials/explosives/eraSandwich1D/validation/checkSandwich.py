@@ -9,7 +9,7 @@
     C the charge), at the end.
 h1 is read from the upper plate's initial centre (-h1/2). Total energy: checked.
 
-    checkSandwich.py CASE
+    checkSandwich.py CASE [-report]   (-report: print, check nothing; any h1)
 """
 import os
 import sys
@@ -21,14 +21,16 @@ from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
 from eraValidation import conservation, read_columns, report
 
 case = os.path.abspath(sys.argv[1])
+reportOnly = "-report" in sys.argv
 header, rows = read_columns(os.path.join(case, "postProcessing", "upperPlate", "0", "setAverage.dat"))
 h1 = -2 * rows[0, header.index("x_x")]
 key = f"{1e3 * h1:.0f}"
 # measured (README.md) per h1 in mm: largest difference from the Lagrangian run (upper, lower),
 # difference from Gurney at 20 us (upper, lower), dE/E0; limits 1.2x (at least 0.2 points above
 # for the Lagrangian difference, 0.5 points for Gurney's)
-MEASURED = {"2": (0.0080, 0.0073, 0.0145, 0.0338, 8.1e-5), "6": (0.0076, 0.0106, 0.0037, 0.0220, 8.1e-5)}
-if key not in MEASURED:
+MEASURED = {"2": (0.0080, 0.0073, 0.0145, 0.0338, 8.1e-5), "6": (0.0076, 0.0106, 0.0037, 0.0220, 8.1e-5),
+            "10": (0.0080, 0.0103, 0.0182, 0.0046, 8.2e-5)}
+if key not in MEASURED and not reportOnly:
     sys.exit(f"checkSandwich.py: no measured thresholds for h1 = {key} mm (measured: {', '.join(MEASURED)})")
 
 vM, vN = asymmetric(7830 * h1 / (1717 * 4e-3), 7830 * 2e-3 / (1717 * 4e-3))
@@ -44,7 +46,7 @@ lagrangian = run([Layer(h1, round(h1 / dx), 7830, steel, 4568),
                   Layer(2e-3, 200, 7830, steel, 4568)],
                  start=-h1, detonatorAt=0.0, tEnd=tU[-1], sampleTimes=samples)
 checks = []
-limits = MEASURED[key]
+limits = MEASURED.get(key, (1, 1, 1, 1, 1))
 for k, (name, t, v, vLag, g) in enumerate([("upper", tU, -vU, -lagrangian[:, 1], gurney[0]),
                                            ("lower", tL, vL, lagrangian[:, 2], gurney[1])]):
     worst, end, vSph = compare(t, v, samples, vLag)
@@ -58,6 +60,8 @@ for k, (name, t, v, vLag, g) in enumerate([("upper", tU, -vU, -lagrangian[:, 1],
                                   f"{100 * worst:.2f} % (fails beyond {100 * limitLag:.2f} %)"),
                (abs(error) < limitGurney, f"h1 = {key} mm, {name} plate: {100 * error:+.2f} % from Gurney at the end "
                                           f"(fails beyond {100 * limitGurney:.2f} %)")]
+if reportOnly:
+    sys.exit(0)
 first, last = conservation(case)
 limitE = 1.2 * limits[4]
 checks.append((abs(last["dE/E0"]) < limitE, f"h1 = {key} mm: total energy dE/E0 = {last['dE/E0']:+.2e} "
