@@ -39,21 +39,30 @@ def chapman_jouguet(state, rho0, q):
     return {"rho": rho0 / Vcj, "p": p, "u": D * (1 - Vcj), "c": D * Vcj, "e": e, "D": D}
 
 
-def taylor_wave(state, cj, steps=20000):
-    """The CJ isentrope from the CJ point down to u = 0: arrays rho, p, u, c, e with u falling
-    from u_CJ to 0 (RK4 in rho for de/drho = p / rho^2; u = u_CJ - int_rho^rho_CJ c / rho')."""
-    rho = np.linspace(cj["rho"], 0.5 * cj["rho"], steps)
-    e = np.empty(steps)
-    e[0] = cj["e"]
+def isentrope(state, rho, e0):
+    """e, p, c along the isentrope through (rho[0], e0) at the densities rho (RK4 for
+    de/drho = p / rho^2), and the Riemann integral I(rho) = int_rho^rho[0] c / rho' drho'
+    (trapezoidal): the velocity gained by expanding from rho[0] to rho in a simple wave."""
+    e = np.empty(len(rho))
+    e[0] = e0
     dedr = lambda r, en: state(r, en)[0] / r ** 2
-    for k in range(steps - 1):
+    for k in range(len(rho) - 1):
         r, h = rho[k], rho[k + 1] - rho[k]
         k1 = dedr(r, e[k]); k2 = dedr(r + h / 2, e[k] + h / 2 * k1)
         k3 = dedr(r + h / 2, e[k] + h / 2 * k2); k4 = dedr(r + h, e[k] + h * k3)
         e[k + 1] = e[k] + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     p, c = state(rho, e)
     integrand = c / rho
-    u = cj["u"] + np.concatenate([[0.0], np.cumsum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(rho))])
+    riemann = np.concatenate([[0.0], -np.cumsum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(rho))])
+    return e, p, c, riemann
+
+
+def taylor_wave(state, cj, steps=20000):
+    """The CJ isentrope from the CJ point down to u = 0: arrays rho, p, u, c, e with u falling
+    from u_CJ to 0 (u = u_CJ - int_rho^rho_CJ c / rho')."""
+    rho = np.linspace(cj["rho"], 0.5 * cj["rho"], steps)
+    e, p, c, riemann = isentrope(state, rho, cj["e"])
+    u = cj["u"] - riemann
     rest = int(np.argmax(u <= 0))  # the first point at or past u = 0: end the wave exactly at u = 0
     w = u[rest - 1] / (u[rest - 1] - u[rest])
     wave = {k: v[:rest + 1].copy() for k, v in {"rho": rho, "p": p, "u": u, "c": c, "e": e}.items()}

@@ -50,7 +50,7 @@ def run(layers, start, detonatorAt, tEnd, sampleTimes, burnWidth=1.5 * 1.3, cq=2
     x = `detonatorAt` at t = 0 (burnWidth in cells: eraSPH's burnWidth 1.5 times h = 1.3 dx);
     `leftWall`: the left face is a rigid wall (a symmetry plane) instead of free.
     Returns, at each sample time, t and the mass-averaged velocity of each inert layer."""
-    x, m, e, cref, lit, D, which = [start], [], [], [], [], [], []
+    x, m, e, cref, D, which = [start], [], [], [], [], []
     for k, layer in enumerate(layers):
         dx = layer.thickness / layer.cells
         x += list(x[-1] + dx * np.arange(1, layer.cells + 1))

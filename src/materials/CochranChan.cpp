@@ -32,7 +32,7 @@
 
 namespace era {
 
-class CochranChan final : public EquationOfState {
+class CochranChan final : public PointwiseEquationOfState<CochranChan> {
 public:
     explicit CochranChan(const Dictionary& dict)
         : rho0_(positiveParameter(dict, "rho0", Dimensions::density())),
@@ -47,22 +47,7 @@ public:
     }
     std::string type() const override { return "cochranChan"; }
 
-    void compute(Index begin, Index end, const Real* rho, const Real* e, Real* p, Real* c) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) state(rho[i], e[i], p[i], c[i]);
-    }
-    Real pressure(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return p;
-    }
-    Real soundSpeed(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return c;
-    }
-
-private:
+    /// p and c at one point (PointwiseEquationOfState's loop).
     void state(Real rho, Real e, Real& p, Real& c) const {
         const Real V = rho0_ / rho;
         const Real a = A_ * std::pow(V, -eps1_), b = B_ * std::pow(V, -eps2_);
@@ -75,6 +60,8 @@ private:
         c = std::sqrt(std::max<Real>(c2, 0));
     }
 
+
+private:
     Real rho0_, A_, B_, eps1_, eps2_, gamma0_;
 };
 

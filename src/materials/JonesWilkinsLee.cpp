@@ -37,7 +37,7 @@
 
 namespace era {
 
-class JonesWilkinsLee final : public EquationOfState {
+class JonesWilkinsLee final : public PointwiseEquationOfState<JonesWilkinsLee> {
 public:
     explicit JonesWilkinsLee(const Dictionary& dict)
         : rho0_(positiveParameter(dict, "rho0", Dimensions::density())),
@@ -50,22 +50,7 @@ public:
     }
     std::string type() const override { return "jwl"; }
 
-    void compute(Index begin, Index end, const Real* rho, const Real* e, Real* p, Real* c) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) state(rho[i], e[i], p[i], c[i]);
-    }
-    Real pressure(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return p;
-    }
-    Real soundSpeed(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return c;
-    }
-
-private:
+    /// p and c at one point (PointwiseEquationOfState's loop).
     void state(Real rho, Real e, Real& p, Real& c) const {
         const Real V = rho0_ / rho;
         const Real x1 = std::exp(-R1_ * V), x2 = std::exp(-R2_ * V);
@@ -78,6 +63,8 @@ private:
         c = std::sqrt(std::max<Real>(c2, 0));
     }
 
+
+private:
     Real rho0_, A_, B_, R1_, R2_, omega_;
 };
 

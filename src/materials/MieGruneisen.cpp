@@ -31,7 +31,7 @@
 
 namespace era {
 
-class MieGruneisen final : public EquationOfState {
+class MieGruneisen final : public PointwiseEquationOfState<MieGruneisen> {
 public:
     explicit MieGruneisen(const Dictionary& dict)
         : rho0_(positiveParameter(dict, "rho0", Dimensions::density())),
@@ -44,23 +44,7 @@ public:
     }
     std::string type() const override { return "mieGruneisen"; }
 
-    void compute(Index begin, Index end, const Real* rho, const Real* e, Real* p, Real* c) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) state(rho[i], e[i], p[i], c[i]);
-    }
-    Real pressure(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return p;
-    }
-    Real soundSpeed(Real rho, Real e) const override {
-        Real p, c;
-        state(rho, e, p, c);
-        return c;
-    }
-
-private:
-
+    /// p and c at one point (PointwiseEquationOfState's loop).
     void state(Real rho, Real e, Real& p, Real& c) const {
         const Real k0 = rho0_ * c0_ * c0_;  // bulk modulus at rho0
         const Real gammaRho = gamma0_ * rho0_;
@@ -84,6 +68,8 @@ private:
         c = std::sqrt(std::max(c2, 1e-4 * c0_ * c0_));
     }
 
+
+private:
     Real rho0_, c0_, s_, gamma0_;
     Real etaMax_ = 0;
 };

@@ -23,6 +23,7 @@
 #include "particles/ParticleStore.hpp"
 #include "physics/EvolvedFields.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,18 @@ struct PackageContext {
     std::string postProcessing;            ///< the case's postProcessing directory (package logs)
     std::string startTime;                 ///< the start time directory's name (a log's folder)
 };
+
+/// Error naming `what` (e.g. "particle set") and the store's sets if a name of `names` is not one
+/// of them.
+template <int D>
+void requireSets(const ParticleStore<D>& store, const std::vector<std::string>& names, const std::string& what,
+                 const SourceLocation& where) {
+    std::vector<std::string> sets;
+    for (const auto& s : store.sets()) sets.push_back(s.name);
+    for (const auto& wanted : names)
+        if (std::find(sets.begin(), sets.end(), wanted) == sets.end())
+            throw Error(str() << what << " '" << wanted << "' does not exist; the sets are " << joinChoices(sets), where);
+}
 
 template <int D>
 class Package {

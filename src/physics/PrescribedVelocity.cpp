@@ -43,12 +43,7 @@ public:
     }
 
     void initialise(ParticleStore<D>& store) override {
-        std::vector<std::string> names;
-        for (const auto& s : store.sets()) names.push_back(s.name);
-        for (const auto& wanted : sets_)
-            if (std::find(names.begin(), names.end(), wanted) == names.end())
-                throw Error(str() << "particle set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
-                            where_);
+        requireSets(store, sets_, "particle set", where_);
         auto& v = store.vector("v");
         forEachParticle(store, [&](Index i) { v[i] = value_; });
     }

@@ -118,16 +118,8 @@ public:
     }
 
     void initialise(ParticleStore<D>& store) override {
-        std::vector<std::string> names;
-        for (const auto& s : store.sets()) names.push_back(s.name);
-        for (const auto& wanted : sets_)
-            if (std::find(names.begin(), names.end(), wanted) == names.end())
-                throw Error(str() << "particle set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
-                            where_);
-        for (const auto& wanted : projectiles_)
-            if (std::find(names.begin(), names.end(), wanted) == names.end())
-                throw Error(str() << "projectile set '" << wanted << "' does not exist; the sets are " << joinChoices(names),
-                            projectilesWhere_);
+        requireSets(store, sets_, "particle set", where_);
+        requireSets(store, projectiles_, "projectile set", projectilesWhere_);
         velocity_.assign(store.sets().size(), 0);
         rho0_.assign(store.sets().size(), 0);
         cjVolume_.assign(store.sets().size(), 0);
@@ -187,7 +179,7 @@ public:
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
             const Real velocity = velocity_[k], rho0 = rho0_[k], cjVolume = cjVolume_[k];
-            const auto& rho = store.scalar("rho");
+            const Real* rho = cjVolume > 0 ? store.scalar("rho").data() : nullptr;
 #pragma omp parallel for schedule(static)
             for (Index i = s.begin; i < s.end; ++i) {
                 const Real ramp = (t - lighting[i]) * velocity / (burnWidth_ * h[i]);

@@ -3,6 +3,7 @@
 // formula, the reference curve is an isentrope (p = p_ref where e = e_ref, and de_ref = -p_ref dv),
 // the sound speed is the isentropic derivative, and bad input names the entry.
 
+#include "EquationOfStateTestSupport.hpp"
 #include "materials/EquationOfState.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 
 using namespace era;
+using era::testing::isentropicSoundSpeed;
 
 namespace {
 const char* const copper = "equationOfState cochranChan; rho0 8900 [kg/m^3]; A 1.45667e11 [Pa]; B 1.4775e11 [Pa];"
@@ -20,12 +22,6 @@ Real eRef(Real V) {
     return -A / ((1 - e1) * rho0) * (std::pow(V, 1 - e1) - 1) + B / ((1 - e2) * rho0) * (std::pow(V, 1 - e2) - 1);
 }
 
-Real isentropicSoundSpeed(const EquationOfState& eos, Real rho, Real e) {
-    const Real d = 1e-6 * rho;
-    const Real p = eos.pressure(rho, e);
-    const Real de = p / (rho * rho) * d;
-    return std::sqrt((eos.pressure(rho + d, e + de) - eos.pressure(rho - d, e - de)) / (2 * d));
-}
 }  // namespace
 
 TEST(CochranChan, pressureReferenceIsentropeAndSoundSpeed) {

@@ -6,6 +6,7 @@
 // sound speed, and bad input.
 
 #include "materials/ChapmanJouguet.hpp"
+#include "EquationOfStateTestSupport.hpp"
 #include "materials/EquationOfState.hpp"
 #include "materials/MaterialLibrary.hpp"
 
@@ -17,15 +18,9 @@
 #include <vector>
 
 using namespace era;
+using era::testing::isentropicSoundSpeed;
 
 namespace {
-/// c^2 = dp/drho|_s from central differences along the isentrope de = p/rho^2 drho.
-Real isentropicSoundSpeed(const EquationOfState& eos, Real rho, Real e) {
-    const Real d = 1e-6 * rho;
-    const Real p = eos.pressure(rho, e);
-    const Real de = p / (rho * rho) * d;
-    return std::sqrt((eos.pressure(rho + d, e + de) - eos.pressure(rho - d, e - de)) / (2 * d));
-}
 
 struct ShippedExplosives : ::testing::Test {
     void SetUp() override { setenv("ERA_DIR", ERA_SOURCE_DIR, 1); }

@@ -2,6 +2,7 @@
 // Mie-Gruneisen with a linear Us-up Hugoniot: the Hugoniot states of reference-data.md 2.2
 // (copper OFHC, Steinberg 1996), the isentropic sound speed, tension, and bad input.
 
+#include "EquationOfStateTestSupport.hpp"
 #include "materials/EquationOfState.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cmath>
 
 using namespace era;
+using era::testing::isentropicSoundSpeed;
 
 namespace {
 const char* const copper = "equationOfState mieGruneisen; rho0 8930 [kg/m^3]; c0 3940 [m/s]; s 1.489; Gamma0 2.02;";
@@ -16,13 +18,6 @@ constexpr Real rho0 = 8930, c0 = 3940, s = 1.489;
 
 std::unique_ptr<EquationOfState> copperEos() { return EquationOfState::New(Dictionary::readString(copper)); }
 
-/// c^2 = dp/drho|_s from central differences along the isentrope de = p/rho^2 drho.
-Real isentropicSoundSpeed(const EquationOfState& eos, Real rho, Real e) {
-    const Real d = 1e-6 * rho;
-    const Real p = eos.pressure(rho, e);
-    const Real de = p / (rho * rho) * d;
-    return std::sqrt((eos.pressure(rho + d, e + de) - eos.pressure(rho - d, e - de)) / (2 * d));
-}
 }  // namespace
 
 // On the Hugoniot of the unshocked state: a shock driven at particle velocity up moves at

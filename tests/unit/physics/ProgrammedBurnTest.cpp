@@ -112,6 +112,32 @@ TEST(ProgrammedBurn, fractionRampsNeverFallsAndScalesOnlyTheExplosive) {
     for (Index i = 0; i < 100; ++i) EXPECT_EQ(p[i], 1) << "burnt through";
 }
 
+// With rho0 and cjPressure (gamma = rho0 D^2 / P_CJ - 1 = 3, V_CJ = 3/4), a particle within one
+// burn width ahead of the front burns by its compression, F = (1 - rho0/rho) / (1 - V_CJ); one
+// farther ahead does not, however compressed.
+TEST(ProgrammedBurn, compressionBurnsNearTheFrontOnly) {
+    const char* materials = "explosive { equationOfState idealGas; gamma 3; detonationVelocity 8000 [m/s]; rho0 1875;"
+                            " cjPressure 30 [GPa]; } inert { equationOfState idealGas; gamma 1.4; }";
+    BurnCase c("sets (charge); burnWidth 2; detonators { q { type plane; point (0 0 0) [m]; normal (1 0 0); } }",
+               materials);
+    auto& rho = c.store.addScalarField("rho", Dimensions::density());
+    std::fill(rho.begin(), rho.end(), 1875 * 1.1);  // compressed by 10 %: F = (1 - 1/1.1) / (1/4)
+    c.package->initialise(c.store);
+    const Real D = 8000, width = 2 * 0.13;
+    const Real t = 0.3 / D;  // the front at x = 0.3; the compression burn reaches x < 0.3 + width
+    c.burn(t);
+    const auto& x = c.store.vector("x");
+    const auto& fraction = c.store.scalar("burnFraction");
+    int compressed = 0;
+    for (Index i = 0; i < 100; ++i) {
+        const Real ramp = (t - x[i][0] / D) * D / width;
+        const Real expected = ramp > -1 ? std::max<Real>(std::clamp<Real>(ramp, 0, 1), (1 - 1 / 1.1) / 0.25) : 0;
+        EXPECT_NEAR(fraction[i], expected, 1e-12) << x[i][0];
+        compressed += ramp > -1 && ramp < 0;
+    }
+    EXPECT_GT(compressed, 0);
+}
+
 TEST(ProgrammedBurn, badInputNamesTheEntry) {
     const std::string det = "detonators { p { type point; position (0 0 0) [m]; } }";
     EXPECT_EQ(message("sets (charge); " + det), "");

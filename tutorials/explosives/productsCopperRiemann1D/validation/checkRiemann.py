@@ -21,22 +21,14 @@ import sys
 
 import numpy as np
 
+from eraDetonation import isentrope, jwl
 from eraValidation import conservation, frames, read_vtp, report
 
 X0, T = 0.5, 73e-6
 # products: PBX-9404 JWL (etc/materials/pbx9404); copper: Cochran-Chan (constant/materialProperties)
-RHO0G, A, B, R1, R2, W = 1840.0, 854.5e9, 20.51e9, 4.6, 1.35, 0.25
+PRODUCTS = jwl(1840.0, 854.5e9, 20.51e9, 4.6, 1.35, 0.25)
 RHO0C, AC, BC, E1, E2, G0 = 8900.0, 1.45667e11, 1.4775e11, 2.994, 1.994, 2.0
 RHO_L, E_L, RHO_R, E_R = 2485.37, 8.14482e6, 8900.0, 117028.0
-
-
-def jwl(rho, e):
-    V = RHO0G / rho
-    x1, x2 = np.exp(-R1 * V), np.exp(-R2 * V)
-    f = A * (1 - W / (R1 * V)) * x1 + B * (1 - W / (R2 * V)) * x2
-    df = A * x1 * (W / (R1 * V * V) + W / V - R1) + B * x2 * (W / (R2 * V * V) + W / V - R2)
-    p = f + W * rho * e
-    return p, np.sqrt(np.maximum(-(V / rho) * df + W * e + W * p / rho, 0))
 
 
 def copper(rho, e):
@@ -46,20 +38,11 @@ def copper(rho, e):
     return pRef + G0 * rho * (e - eRef), pRef, eRef
 
 
-def isentrope(steps=20000):
-    """rho, p, u, c along the products' isentrope from the left state down to 0.6 rho_L (RK4)."""
+def products_isentrope(steps=20000):
+    """rho, p, u, c along the products' isentrope from the left state down to 0.6 rho_L: a
+    left-facing fan, u = int_rho^rho_L c / rho' drho'."""
     rho = np.linspace(RHO_L, 0.6 * RHO_L, steps)
-    e, u = np.empty(steps), np.empty(steps)
-    e[0], u[0] = E_L, 0.0
-    dedr = lambda r, en: jwl(r, en)[0] / r ** 2
-    for k in range(steps - 1):
-        r, h = rho[k], rho[k + 1] - rho[k]
-        k1 = dedr(r, e[k]); k2 = dedr(r + h / 2, e[k] + h / 2 * k1)
-        k3 = dedr(r + h / 2, e[k] + h / 2 * k2); k4 = dedr(r + h, e[k] + h * k3)
-        e[k + 1] = e[k] + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    p, c = jwl(rho, e)
-    integrand = c / rho
-    u[1:] = np.cumsum(-0.5 * (integrand[1:] + integrand[:-1]) * np.diff(rho))
+    e, p, c, u = isentrope(PRODUCTS, rho, E_L)
     return rho, p, u, c
 
 
@@ -72,7 +55,7 @@ def hugoniot(rho):
     return p, np.sqrt(np.maximum((p - pR) * dv, 0))
 
 
-gasRho, gasP, gasU, gasC = isentrope()
+gasRho, gasP, gasU, gasC = products_isentrope()
 cuRho = np.linspace(RHO_R * (1 + 1e-9), 1.6 * RHO_R, 200001)
 cuP, cuU = hugoniot(cuRho)
 # the star pressure: u_products(p) = u_copper(p), by bisection
