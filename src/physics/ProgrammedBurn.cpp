@@ -35,9 +35,11 @@
 ///   particle spacing (the set's surface; in r-z twice the largest radius plus a spacing, in 3D
 ///   twice the largest distance from the section's axis plus a spacing). If v0^2 d >= k the set
 ///   is lit at that time from the contact point (the mean position of the touched explosive
-///   particles) and burns from there as from a point detonator. Every evaluation is a row of postProcessing/<package>/<start
-///   time>/held.dat (time, contact point, v0, d, v0^2 d, k, initiated), and the initiation is
-///   logged. A set that the detonators do not light has lightingTime 1e30 (never) until then.
+///   particles) and burns from there as from a point detonator. Every evaluation is a row of
+///   postProcessing/<package>/<start time>/held.dat (time, contact point, v0, d, v0^2 d, k,
+///   initiated), and the initiation is logged. The test applies to a set that no detonator
+///   lights (one that a detonator lights is never tested); until the impact lights it, its
+///   lightingTime is 1e30 (never).
 ///
 /// Usage (constant/sphProperties)
 ///   packages
@@ -55,8 +57,8 @@
 ///           }
 ///           initiation { type held; projectiles (jet); k 35 [mm^3/us^2]; }   // optional
 ///       }
-///   (detonators, initiation or both: a set is lit by whichever comes first)
 ///   }
+///   (detonators, an initiation, or both for sets of which some have detonators)
 
 #include "physics/Package.hpp"
 
@@ -82,30 +84,38 @@ public:
         if (sets_.empty()) throw Error("'sets' names no particle set", where_);
         burnWidth_ = dict.getScalarOrDefault("burnWidth", Dimensions::none(), burnWidth_);
         if (!(burnWidth_ > 0) || !std::isfinite(burnWidth_))
-            throw Error(str() << "burnWidth must be > 0 (smoothing lengths), not " << burnWidth_, dict.where("burnWidth"));
+            throw Error(str() << "burnWidth must be > 0 (smoothing lengths), not " << burnWidth_,
+                        dict.where("burnWidth"));
         if (const Dictionary* initiation = dict.findDict("initiation")) {
             initiation->getWord("type", {"held"});
-            if (D == 1) throw Error("Held initiation needs a 2D or 3D case (a jet diameter)", initiation->where("type"));
+            if (D == 1)
+                throw Error("Held initiation needs a 2D or 3D case (a jet diameter)", initiation->where("type"));
             projectiles_ = initiation->get<std::vector<std::string>>("projectiles");
-            if (projectiles_.empty()) throw Error("'projectiles' names no particle set", initiation->where("projectiles"));
+            if (projectiles_.empty())
+                throw Error("'projectiles' names no particle set", initiation->where("projectiles"));
             heldK_ = initiation->getScalar("k", Dimensions::make(0, 3, -2));
             contactRange_ = initiation->getScalarOrDefault("contactRange", Dimensions::none(), contactRange_);
             sampleDepth_ = initiation->getScalarOrDefault("sampleDepth", Dimensions::none(), sampleDepth_);
-            if (!(contactRange_ > 0)) throw Error("contactRange must be > 0 (smoothing lengths)", initiation->where("contactRange"));
-            if (!(sampleDepth_ > 0)) throw Error("sampleDepth must be > 0 (smoothing lengths)", initiation->where("sampleDepth"));
+            if (!(contactRange_ > 0))
+                throw Error("contactRange must be > 0 (smoothing lengths)", initiation->where("contactRange"));
+            if (!(sampleDepth_ > 0))
+                throw Error("sampleDepth must be > 0 (smoothing lengths)", initiation->where("sampleDepth"));
             if (!(heldK_ > 0)) throw Error("k must be > 0 (Held: v0^2 d >= k)", initiation->where("k"));
             projectilesWhere_ = initiation->where("projectiles");
             axisymmetric_ = context.geometry == "axisymmetric";
-            logDirectory_ = std::filesystem::path(context.postProcessing.empty() ? "postProcessing" : context.postProcessing) /
-                            name / (context.startTime.empty() ? std::string("0") : context.startTime);
+            logDirectory_ =
+                std::filesystem::path(context.postProcessing.empty() ? "postProcessing" : context.postProcessing) /
+                name / (context.startTime.empty() ? std::string("0") : context.startTime);
         }
         const Dictionary* detonators = dict.findDict("detonators");
         if ((!detonators || detonators->dictKeys().empty()) && projectiles_.empty())
-            throw Error("programmedBurn needs a 'detonators' dictionary with at least one detonator "
-                        "(type point, line or plane), or an 'initiation' entry",
-                        dict.where());
+            throw Error(
+                "programmedBurn needs a 'detonators' dictionary with at least one detonator "
+                "(type point, line or plane), or an 'initiation' entry",
+                dict.where());
         if (detonators)
-            for (const auto& key : detonators->dictKeys()) detonators_.push_back(readDetonator(detonators->subDict(key)));
+            for (const auto& key : detonators->dictKeys())
+                detonators_.push_back(readDetonator(detonators->subDict(key)));
         if (!context.materials)
             throw Error("programmedBurn needs constant/materialProperties (the detonationVelocity of each explosive)",
                         dict.where());
@@ -138,7 +148,8 @@ public:
             if (material->found("cjPressure") && material->found("rho0")) {
                 // the CJ relative volume V_CJ = gamma / (gamma + 1), gamma = rho0 D^2 / P_CJ - 1
                 const Real rho0 = material->getScalar("rho0", Dimensions::density());
-                const Real gamma = rho0 * velocity_[k] * velocity_[k] / material->getScalar("cjPressure", Dimensions::pressure()) - 1;
+                const Real gamma =
+                    rho0 * velocity_[k] * velocity_[k] / material->getScalar("cjPressure", Dimensions::pressure()) - 1;
                 rho0_[k] = rho0;
                 cjVolume_[k] = gamma / (gamma + 1);
             }
@@ -185,7 +196,8 @@ public:
                 const Real ramp = (t - lighting[i]) * velocity / (burnWidth_ * h[i]);
                 Real F = std::clamp<Real>(ramp, 0, 1);
                 // within one burn width of the front, compression burns too (beta burn)
-                if (cjVolume > 0 && ramp > -1) F = std::max(F, std::clamp<Real>((1 - rho0 / rho[i]) / (1 - cjVolume), 0, 1));
+                if (cjVolume > 0 && ramp > -1)
+                    F = std::max(F, std::clamp<Real>((1 - rho0 / rho[i]) / (1 - cjVolume), 0, 1));
                 fraction[i] = std::max(fraction[i], F);
                 p[i] *= fraction[i];
             }
@@ -286,13 +298,15 @@ private:
                 for (Index j = s.begin; j < s.end; ++j) {
                     hProjectile = std::max(hProjectile, h[j]);
                     const Real reach = contactRange_ * 0.5 * (h[j] + hMax);
-                    if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all()) candidates.push_back(j);
+                    if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all())
+                        candidates.push_back(j);
                 }
         if (candidates.empty()) return;
         const Real cell = contactRange_ * 0.5 * (hMax + hProjectile);
         auto key = [&](const Vector& p) {
             long long code = 0;
-            for (int c = 0; c < D; ++c) code = code * 2000003 + static_cast<long long>(std::floor((p[c] - lo[c]) / cell)) + 1000000;
+            for (int c = 0; c < D; ++c)
+                code = code * 2000003 + static_cast<long long>(std::floor((p[c] - lo[c]) / cell)) + 1000000;
             return code;
         };
         std::unordered_map<long long, std::vector<Index>> grid;
@@ -350,8 +364,8 @@ private:
         for (Index j : section) {
             const Vector lateral = (x[j] - centre) - (x[j] - centre).dot(along) * along;
             across = std::max(across, 2 * (axisymmetric_ ? std::abs(x[j][0]) : lateral.norm()));
-            const Real area = axisymmetric_ ? m[j] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[j][0]), 0.25 * h[j]))
-                                            : m[j];
+            const Real area =
+                axisymmetric_ ? m[j] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[j][0]), 0.25 * h[j])) : m[j];
             spacing += std::pow(area / rho[j], 1.0 / D);
         }
         spacing /= static_cast<Real>(section.size());
