@@ -447,7 +447,7 @@ class Hydrodynamics(unittest.TestCase):
                 with open(materials, "w") as f:
                     f.writelines(lines)
                 control = os.path.join(case, "system", "controlDict")
-                edit(control, "endTime         0.6;", "endTime         2e-3;")
+                edit(control, "endTime         0.3;", "endTime         2e-3;")
                 edit(control, "writeInterval   0.01;", "writeInterval   1e-3;")
                 run("eraCaseSetup", case=case, check=0)
                 cases[name] = case

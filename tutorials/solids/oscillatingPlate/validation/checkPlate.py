@@ -183,7 +183,7 @@ if reportOnly:
     sys.exit(0)
 
 # Thresholds: about 1.2x the measured values (README.md), with the measurement in each comment.
-# The updated-Lagrangian period misses the 5 % target of the task: measured +7.84 % at dx = 0.002,
+# The updated-Lagrangian period misses the 5 % target of the task: measured +7.91 % at dx = 0.002,
 # h = 1.2 dx, with the corrected stress divergence (README.md: the variants tried and what each
 # gave; the check guards the measured value, and the target is reported separately).
 header, totals = table(os.path.join(case, "postProcessing", "totals", "0", "conservation.dat"))
@@ -195,8 +195,9 @@ lengthChange = np.abs(arc / arc[0] - 1).max()
 limits = ({"period": 0.047, "stretch": 1.2, "closest": 0.8, "length": 0.003, "energy": 3.2e-7} if totalLagrangian
           else {"period": 0.083, "stretch": 1.3, "closest": 0.7, "length": 0.005, "energy": 2.5e-7})
 checks = [
-    # measured +7.84 % over 4 half periods to t = 0.6 s (h = 1.3 dx: +8.74 %, and +13.41 % with
-    # the standard stress divergence); total Lagrangian +4.37 % (h = 1.3 dx: +5.03 %)
+    # measured +7.91 % from 2 crossings to t = 0.3 s (+7.84 % from 4 to 0.6 s; h = 1.3 dx: +8.74 %,
+    # and +13.41 % with the standard stress divergence); total Lagrangian +4.44 % (+4.37 % to 0.6 s;
+    # h = 1.3 dx: +5.03 %)
     (complete and abs(periodError) < limits["period"],
      f"period error {100 * periodError:+.2f} % (fails beyond {100 * limits['period']:.1f} %)"),
     # plate, clamp and tip: one body at every written time (measured: 1; without artificial stress 2)
