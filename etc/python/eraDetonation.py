@@ -5,6 +5,9 @@ behind it along the CJ isentrope, where the C- invariant u - int c drho / rho is
 point and x / t = u + c, down to rest (u = 0) at the wall's plateau."""
 import numpy as np
 
+# JWL constants (rho0, A, B, R1, R2, omega) of the library's etc/materials/compositionB
+COMPOSITION_B = (1717.0, 524.2e9, 7.678e9, 4.2, 1.1, 0.34)
+
 
 def jwl(rho0, A, B, R1, R2, omega):
     """p(rho, e) and c(rho, e) of src/materials/JonesWilkinsLee.cpp."""

@@ -14,6 +14,8 @@ left one a rigid wall.
 """
 import numpy as np
 
+import eraDetonation
+
 
 def mie_gruneisen(rho0, c0, s, gamma0):
     """p(rho, e) of src/materials/MieGruneisen.cpp (the Hugoniot capped at eta = 0.9/s)."""
@@ -28,12 +30,9 @@ def mie_gruneisen(rho0, c0, s, gamma0):
 
 
 def jwl(rho0, A, B, R1, R2, omega):
-    """p(rho, e) of src/materials/JonesWilkinsLee.cpp."""
-    def pressure(rho, e):
-        V = rho0 / rho
-        return (A * (1 - omega / (R1 * V)) * np.exp(-R1 * V) + B * (1 - omega / (R2 * V)) * np.exp(-R2 * V)
-                + omega * rho * e)
-    return pressure
+    """p(rho, e) of src/materials/JonesWilkinsLee.cpp (eraDetonation.jwl without the sound speed)."""
+    state = eraDetonation.jwl(rho0, A, B, R1, R2, omega)
+    return lambda rho, e: state(rho, e)[0]
 
 
 class Layer:
@@ -42,6 +41,17 @@ class Layer:
     def __init__(self, thickness, cells, rho0, pressure, soundSpeed, e0=0.0, detonationVelocity=None):
         self.thickness, self.cells, self.rho0, self.pressure = thickness, cells, rho0, pressure
         self.soundSpeed, self.e0, self.detonationVelocity = soundSpeed, e0, detonationVelocity
+
+
+def steel4340(thickness, cells):
+    """A plate of the library's etc/materials/steel4340 (Mie-Gruneisen; no strength)."""
+    return Layer(thickness, cells, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 4568)
+
+
+def composition_b(thickness, cells):
+    """A charge of the library's etc/materials/compositionB at e = E0/rho0, D = 7980 m/s."""
+    return Layer(thickness, cells, 1717, jwl(*eraDetonation.COMPOSITION_B), 5000, e0=8.5e9 / 1717,
+                 detonationVelocity=7980)
 
 
 def run(layers, start, detonatorAt, tEnd, sampleTimes, burnWidth=1.5 * 1.3, cq=2.0, cl=1.0, courant=0.3,

@@ -13,11 +13,11 @@ import sys
 
 import numpy as np
 
-from eraDetonation import chapman_jouguet, jwl, profile, taylor_wave
+from eraDetonation import COMPOSITION_B, chapman_jouguet, jwl, profile, taylor_wave
 from eraValidation import conservation, frames, read_vtp, report
 
-RHO0 = 1717.0
-STATE = jwl(RHO0, 524.2e9, 7.678e9, 4.2, 1.1, 0.34)  # etc/materials/compositionB
+RHO0 = COMPOSITION_B[0]
+STATE = jwl(*COMPOSITION_B)
 CJ = chapman_jouguet(STATE, RHO0, 8.5e9 / RHO0)
 WAVE = taylor_wave(STATE, CJ)
 D = 7980.0  # the programmed burn's detonationVelocity (CJ: 7979.85 m/s)

@@ -17,7 +17,7 @@ import sys
 import numpy as np
 
 from eraGurney import asymmetric, compare, plate_history
-from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
+from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, read_columns, report
 
 case = os.path.abspath(sys.argv[1])
@@ -35,15 +35,11 @@ if key not in MEASURED and not reportOnly:
 
 vM, vN = asymmetric(7830 * h1 / (1717 * 4e-3), 7830 * 2e-3 / (1717 * 4e-3))
 gurney = (2700 * vM, 2700 * vN)
-steel = mie_gruneisen(7830, 4568, 1.49, 2.17)
 dx = 1e-5
 tU, vU = plate_history(case, "upperPlate")
 tL, vL = plate_history(case, "lowerPlate")
 samples = np.arange(0, tU[-1] * (1 + 1e-12), 0.5e-6)
-lagrangian = run([Layer(h1, round(h1 / dx), 7830, steel, 4568),
-                  Layer(4e-3, 400, 1717, jwl(1717, 524.2e9, 7.678e9, 4.2, 1.1, 0.34), 5000,
-                        e0=8.5e9 / 1717, detonationVelocity=7980),
-                  Layer(2e-3, 200, 7830, steel, 4568)],
+lagrangian = run([steel4340(h1, round(h1 / dx)), composition_b(4e-3, 400), steel4340(2e-3, 200)],
                  start=-h1, detonatorAt=0.0, tEnd=tU[-1], sampleTimes=samples)
 checks = []
 limits = MEASURED.get(key, (1, 1, 1, 1, 1))

@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from eraGurney import compare, open_faced, plate_history
-from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
+from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, report
 
 strength = "-strength" in sys.argv
@@ -33,9 +33,7 @@ t, v = plate_history(case, "plateVelocity")
 v = -v
 
 samples = np.arange(0, t[-1] * (1 + 1e-12), 0.5e-6)
-lagrangian = run([Layer(1e-3, 100, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 4568),
-                  Layer(4e-3, 400, 1717, jwl(1717, 524.2e9, 7.678e9, 4.2, 1.1, 0.34), 5000,
-                        e0=8.5e9 / 1717, detonationVelocity=7980)],
+lagrangian = run([steel4340(1e-3, 100), composition_b(4e-3, 400)],
                  start=-1e-3, detonatorAt=4e-3, tEnd=t[-1], sampleTimes=samples)
 vLag = -lagrangian[:, 1]
 worst, end, vSph = compare(t, v, samples, vLag)

@@ -13,16 +13,14 @@ import sys
 import numpy as np
 
 from eraGurney import compare, plate_history, symmetric
-from eraLagrangian1D import Layer, jwl, mie_gruneisen, run
+from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, report
 
 case = os.path.abspath(sys.argv[1])
 GURNEY = 2700 * symmetric(7830 * 2.2498e-3 / (1717 * 4e-3))
 t, v = plate_history(case, "plateVelocity")
 samples = np.arange(0, t[-1] * (1 + 1e-12), 0.5e-6)
-lagrangian = run([Layer(4e-3, 400, 1717, jwl(1717, 524.2e9, 7.678e9, 4.2, 1.1, 0.34), 5000,
-                        e0=8.5e9 / 1717, detonationVelocity=7980),
-                  Layer(2.2498e-3, 225, 7830, mie_gruneisen(7830, 4568, 1.49, 2.17), 4568)],
+lagrangian = run([composition_b(4e-3, 400), steel4340(2.2498e-3, 225)],
                  start=0.0, detonatorAt=0.0, tEnd=t[-1], sampleTimes=samples, leftWall=True)
 worst, end, vSph = compare(t, v, samples, lagrangian[:, 1])
 gurney = vSph[-1] / GURNEY - 1
