@@ -60,6 +60,7 @@
 ///   }
 ///   (detonators, an initiation, or both for sets of which some have detonators)
 
+#include "neighbours/NeighbourList.hpp"
 #include "physics/Package.hpp"
 
 #include <algorithm>
@@ -70,7 +71,6 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <unordered_map>
 
 namespace era {
 
@@ -270,20 +270,19 @@ private:
         return std::find(projectiles_.begin(), projectiles_.end(), set) != projectiles_.end();
     }
 
-    /// The Held test of explosive set k at time t (class description): touching pairs from a grid
-    /// of the explosive's particles, then v0, d, and the lighting if v0^2 d >= k.
+    /// The Held test of explosive set k at time t (class description): the touching pairs from the
+    /// neighbour search, then v0, d, and the lighting if v0^2 d >= k.
     void testHeld(ParticleStore<D>& store, std::size_t k, double t) {
         const auto& set = store.sets()[k];
         auto& lighting = store.scalar("lightingTime");
-        for (Index i = set.begin; i < set.end; ++i)
-            if (lighting[i] < never) return;  // lit already (by a detonator or an earlier impact)
+        // a set is lit as a whole (by its detonators at the start, or by an impact)
+        if (set.end == set.begin || lighting[set.begin] < never) return;
         const auto& x = store.vector("x");
         const auto& v = store.vector("v");
         const auto& h = store.scalar("h");
         const auto& m = store.scalar("m");
         const auto& rho = store.scalar("rho");
-        if (set.end == set.begin) return;
-        // the explosive's bounding box, grown by its largest h, and a grid of cells of that size
+        // the projectile particles within reach of the explosive's bounding box
         Vector lo = x[set.begin], hi = x[set.begin];
         Real hMax = 0;
         for (Index i = set.begin; i < set.end; ++i) {
@@ -292,44 +291,36 @@ private:
             hMax = std::max(hMax, h[i]);
         }
         std::vector<Index> candidates;
-        Real hProjectile = 0;
         for (const auto& s : store.sets())
             if (projectile(s.name))
                 for (Index j = s.begin; j < s.end; ++j) {
-                    hProjectile = std::max(hProjectile, h[j]);
                     const Real reach = contactRange_ * 0.5 * (h[j] + hMax);
                     if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all())
                         candidates.push_back(j);
                 }
         if (candidates.empty()) return;
-        const Real cell = contactRange_ * 0.5 * (hMax + hProjectile);
-        auto key = [&](const Vector& p) {
-            long long code = 0;
-            for (int c = 0; c < D; ++c)
-                code = code * 2000003 + static_cast<long long>(std::floor((p[c] - lo[c]) / cell)) + 1000000;
-            return code;
-        };
-        std::unordered_map<long long, std::vector<Index>> grid;
-        for (Index i = set.begin; i < set.end; ++i) grid[key(x[i])].push_back(i);
+        // the neighbour search of the candidates (first) among them and the explosive's particles:
+        // it lists every pair closer than contactRange max(h_i, h_j), of which the touching ones
+        // are those closer than contactRange (h_i + h_j) / 2
+        const Index nCandidates = static_cast<Index>(candidates.size());
+        contactX_.clear();
+        contactH_.clear();
+        for (Index j : candidates) contactX_.push_back(x[j]), contactH_.push_back(h[j]);
+        for (Index i = set.begin; i < set.end; ++i) contactX_.push_back(x[i]), contactH_.push_back(h[i]);
+        contacts_.build(contactX_, contactH_, contactRange_, nCandidates);
         std::vector<Index> touching;
         std::vector<char> touched(set.end - set.begin, 0);
-        for (Index j : candidates) {
+        for (Index c = 0; c < nCandidates; ++c) {
+            const Index j = candidates[c];
             bool touches = false;
-            const Vector base = x[j];
-            for (int n = 0; n < (D == 2 ? 9 : 27); ++n) {
-                Vector offset;
-                int code = n;
-                for (int c = 0; c < D; ++c) {
-                    offset[c] = (code % 3 - 1) * cell;
-                    code /= 3;
+            for (Index n = contacts_.offsets()[c]; n < contacts_.offsets()[c + 1]; ++n) {
+                const Index other = contacts_.neighbours()[n];
+                if (other < nCandidates) continue;  // another projectile particle
+                const Index i = set.begin + (other - nCandidates);
+                if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
+                    touches = true;
+                    touched[i - set.begin] = 1;
                 }
-                const auto it = grid.find(key(base + offset));
-                if (it == grid.end()) continue;
-                for (Index i : it->second)
-                    if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
-                        touches = true;
-                        touched[i - set.begin] = 1;
-                    }
             }
             if (touches) touching.push_back(j);
         }
@@ -419,6 +410,9 @@ private:
     bool axisymmetric_ = false;
     std::filesystem::path logDirectory_;
     std::unique_ptr<std::ofstream> heldLog_;
+    NeighbourList<D> contacts_{{.skinFraction = 0}};  ///< the Held test's contact search (scratch kept)
+    std::vector<Vector> contactX_;
+    std::vector<Real> contactH_;
     double lastEvaluation_ = -great;
 };
 
