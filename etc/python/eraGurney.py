@@ -33,6 +33,12 @@ def plate_history(case, name):
     return rows[:, header.index("Time")], rows[:, header.index("v_x")]
 
 
+def history(tLag, vSph, vLag, every):
+    """One line of the SPH and Lagrangian speeds at every `every`-th sample time."""
+    return "     t (us) / SPH / Lagrangian (m/s): " + "  ".join(
+        f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(tLag[::every], vSph[::every], vLag[::every]))
+
+
 def compare(t, vSph, tLag, vLag, after=2e-6):
     """The SPH history at the Lagrangian sample times: (largest |difference| after `after`
     relative to the final Lagrangian speed, final relative difference, SPH at the samples)."""

@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from eraGurney import asymmetric, compare, plate_history
+from eraGurney import asymmetric, compare, history, plate_history
 from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, read_columns, report
 
@@ -49,8 +49,7 @@ for k, (name, t, v, vLag, g) in enumerate([("upper", tU, -vU, -lagrangian[:, 1],
     error = vSph[-1] / g - 1
     print(f"h1 = {key} mm, {name} plate at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D "
           f"{vLag[-1]:.1f} m/s ({100 * end:+.2f} %); Gurney {g:.1f} m/s ({100 * error:+.2f} %)")
-    print("     t (us) / SPH / Lagrangian (m/s): " +
-          "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::8], vSph[::8], vLag[::8])))
+    print(history(samples, vSph, vLag, 8))
     limitLag, limitGurney = max(1.2 * limits[k], limits[k] + 0.002), max(1.2 * abs(limits[2 + k]), abs(limits[2 + k]) + 0.005)
     checks += [(worst < limitLag, f"h1 = {key} mm, {name} plate: largest |v_SPH - v_Lagrangian| from 2 us on "
                                   f"{100 * worst:.2f} % (fails beyond {100 * limitLag:.2f} %)"),

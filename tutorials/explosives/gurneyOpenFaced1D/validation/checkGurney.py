@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from eraGurney import compare, open_faced, plate_history
+from eraGurney import compare, history, open_faced, plate_history
 from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, report
 
@@ -41,8 +41,7 @@ gurney = vSph[-1] / GURNEY - 1
 crossing = samples[np.argmax(vSph >= GURNEY)]
 print(f"plate velocity at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D {vLag[-1]:.1f} m/s "
       f"({100 * end:+.2f} %); Gurney {GURNEY:.1f} m/s ({100 * gurney:+.2f} %), reached at {1e6 * crossing:.2f} us")
-print("     t (us) / SPH / Lagrangian (m/s): " +
-      "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::4], vSph[::4], vLag[::4])))
+print(history(samples, vSph, vLag, 4))
 if strength:
     sys.exit(0)
 # measured (README.md): the largest difference from 2 us on is the final one, -0.93 % (-0.25 % at

@@ -12,7 +12,7 @@ import sys
 
 import numpy as np
 
-from eraGurney import compare, plate_history, symmetric
+from eraGurney import compare, history, plate_history, symmetric
 from eraLagrangian1D import composition_b, run, steel4340
 from eraValidation import conservation, report
 
@@ -26,8 +26,7 @@ worst, end, vSph = compare(t, v, samples, lagrangian[:, 1])
 gurney = vSph[-1] / GURNEY - 1
 print(f"plate velocity at t = {1e6 * t[-1]:.1f} us: {vSph[-1]:.1f} m/s; Lagrangian 1D {lagrangian[-1, 1]:.1f} m/s "
       f"({100 * end:+.2f} %); Gurney {GURNEY:.1f} m/s ({100 * gurney:+.2f} %)")
-print("     t (us) / SPH / Lagrangian (m/s): " +
-      "  ".join(f"{1e6 * a:.0f}/{b:.0f}/{c:.0f}" for a, b, c in zip(samples[::8], vSph[::8], lagrangian[::8, 1])))
+print(history(samples, vSph, lagrangian[:, 1], 8))
 # measured (README.md): the largest difference from 2 us on 0.64 %, Gurney +0.20 %, dE/E0 +7.5e-5;
 # limits 1.2x (Gurney: 0.5 points above)
 first, last = conservation(case)
