@@ -8,6 +8,9 @@ import numpy as np
 # JWL constants (rho0, A, B, R1, R2, omega) of the library's etc/materials/compositionB
 COMPOSITION_B = (1717.0, 524.2e9, 7.678e9, 4.2, 1.1, 0.34)
 
+# the unreacted JWL (rho0, A, B, R1, R2, omega) of etc/materials/compositionB's `unreacted` entry
+UNREACTED_COMPOSITION_B = (1717.0, 78000e9, -5.031e9, 11.3, 1.13, 0.8915663)
+
 
 def jwl(rho0, A, B, R1, R2, omega):
     """p(rho, e) and c(rho, e) of src/materials/JonesWilkinsLee.cpp."""
@@ -86,3 +89,21 @@ def profile(wave, cj, rho0, x, t):
         inside = np.interp(xi, s[order], wave[key][order], left=plateau[key], right=wave[key][0])
         out.append(np.where(ahead, unburnt, inside))
     return out
+
+
+def hugoniot(pressure, rho0, e0, p0, rho):
+    """p, e, u and the shock speed behind a shock from (rho0, e0, p0) at rest to the densities
+    rho > rho0, for an equation of state p = a(rho) + b(rho) e linear in e (JWL, Mie-Gruneisen,
+    gamma law): e = e0 + (p + p0)(1/rho0 - 1/rho)/2 solved exactly at each rho."""
+    a = pressure(rho, 0.0)
+    b = pressure(rho, 1.0) - a
+    dv = 1 / rho0 - 1 / rho
+    p = (a + b * (e0 + 0.5 * p0 * dv)) / (1 - 0.5 * b * dv)
+    u = np.sqrt(np.maximum((p - p0) * dv, 0))
+    return p, e0 + 0.5 * (p + p0) * dv, u, rho * u / (rho - rho0)
+
+
+def zero_pressure_energy(pressure, rho0):
+    """e at which p(rho0, e) = 0, for p linear in e: the state at rest of an unreacted explosive."""
+    a = pressure(rho0, 0.0)
+    return -a / (pressure(rho0, 1.0) - a)

@@ -13,6 +13,9 @@
 ///   `detonationVelocity` D and `cjPressure` P_CJ are the Chapman-Jouguet values of the set
 ///   (materials/ChapmanJouguet.hpp recomputes them from the other constants; a unit test checks
 ///   every shipped set); the burn reads D.
+///   The same form with a large A, a negative B and no E0 is the unreacted explosive's equation
+///   of state of the Lee-Tarver ignition-and-growth cards (an `unreacted` sub-dictionary of an
+///   explosive material, read by the programmed burn).
 ///
 /// Usage (constant/materialProperties, or `material compositionB;` from the library)
 ///   explosive
@@ -42,11 +45,12 @@ public:
     explicit JonesWilkinsLee(const Dictionary& dict)
         : rho0_(positiveParameter(dict, "rho0", Dimensions::density())),
           A_(positiveParameter(dict, "A", Dimensions::pressure())),
-          B_(nonNegativeParameter(dict, "B", Dimensions::pressure())),
+          B_(finiteParameter(dict, "B", Dimensions::pressure())),
           R1_(positiveParameter(dict, "R1", Dimensions::none())),
           R2_(positiveParameter(dict, "R2", Dimensions::none())),
           omega_(positiveParameter(dict, "omega", Dimensions::none())) {
-        positiveParameter(dict, "E0", Dimensions::pressure());  // read here so that a bad value names the entry
+        if (dict.found("E0"))  // read here so that a bad value names the entry
+            positiveParameter(dict, "E0", Dimensions::pressure());
     }
     std::string type() const override { return "jwl"; }
 

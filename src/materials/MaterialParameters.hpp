@@ -24,4 +24,11 @@ inline Real nonNegativeParameter(const Dictionary& dict, const std::string& key,
     return v;
 }
 
+/// A finite scalar `key` of either sign.
+inline Real finiteParameter(const Dictionary& dict, const std::string& key, const Dimensions& dims) {
+    const Real v = dict.getScalar(key, dims);
+    if (!std::isfinite(v)) throw Error(str() << "'" << key << "' must be a finite number, not " << v, dict.where(key));
+    return v;
+}
+
 }  // namespace era

@@ -8,9 +8,15 @@
 ///   the `detonationVelocity` of the particle's material. From then on its burn fraction grows
 ///       F_i = min(1, (t - t_l,i) D / (burnWidth h_i)),
 ///   never decreasing, and in the `burn` stage (after the equation of state) its pressure becomes
-///   F_i p(rho_i, e_i) of the products' equation of state (JWL, or a gamma law). The unreacted
-///   explosive carries no pressure, so the front compresses the particles just ahead of it
-///   without resistance; within one burn width of the front (t > t_l,i - burnWidth h_i / D) the
+///   F_i p(rho_i, e_i) of the products' equation of state (JWL, or a gamma law). A material with
+///   an `unreacted` sub-dictionary (an equation of state of the unlit explosive; the library's
+///   explosives have the unreacted JWL of their ignition-and-growth card) gives the mixture
+///       p_i = F_i p_products(rho_i, e_i) + (1 - F_i) p_unreacted(rho_i, e_i - E0/rho0 + e_ref),
+///   c_i = c_unreacted before the burn and max(c_products, c_unreacted) while 0 < F_i < 1: the chemical energy E0/rho0 is not part of
+///   the unreacted state's energy, and e_ref (p_unreacted(rho0, e_ref) = 0) puts the charge at
+///   rest at zero pressure. Without it the unreacted explosive carries no pressure (the front
+///   compresses the particles just ahead of it without resistance, and a jet or a plate moves
+///   through an unlit charge as through dust). Within one burn width of the front (t > t_l,i - burnWidth h_i / D) the
 ///   compression burns them too, F_i >= (1 - rho0/rho_i) / (1 - V_CJ), V_CJ = gamma/(gamma + 1),
 ///   gamma = rho0 D^2 / P_CJ - 1 (the beta burn of LS-DYNA's high-explosive burn), for a
 ///   material that gives rho0 and cjPressure: without it the CJ spike of a Comp B slab grows to
@@ -60,6 +66,7 @@
 ///   }
 ///   (detonators, an initiation, or both for sets of which some have detonators)
 
+#include "materials/EquationOfState.hpp"
 #include "neighbours/NeighbourList.hpp"
 #include "physics/Package.hpp"
 
@@ -133,6 +140,8 @@ public:
         velocity_.assign(store.sets().size(), 0);
         rho0_.assign(store.sets().size(), 0);
         cjVolume_.assign(store.sets().size(), 0);
+        unreacted_.clear();
+        unreacted_.resize(store.sets().size());
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
@@ -153,6 +162,7 @@ public:
                 rho0_[k] = rho0;
                 cjVolume_[k] = gamma / (gamma + 1);
             }
+            if (const Dictionary* unreacted = material->findDict("unreacted")) unreacted_[k] = readUnreacted(*material, *unreacted);
         }
         auto& lighting = store.scalar("lightingTime");
         const auto& fraction = store.scalar("burnFraction");
@@ -190,7 +200,9 @@ public:
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
             const Real velocity = velocity_[k], rho0 = rho0_[k], cjVolume = cjVolume_[k];
-            const Real* rho = cjVolume > 0 ? store.scalar("rho").data() : nullptr;
+            const Real* rho = cjVolume > 0 || unreacted_[k] ? store.scalar("rho").data() : nullptr;
+            Real* cs = unreacted_[k] ? store.scalar("cs").data() : nullptr;
+            if (unreacted_[k]) unreactedState(store, k);
 #pragma omp parallel for schedule(static)
             for (Index i = s.begin; i < s.end; ++i) {
                 const Real ramp = (t - lighting[i]) * velocity / (burnWidth_ * h[i]);
@@ -200,6 +212,11 @@ public:
                     F = std::max(F, std::clamp<Real>((1 - rho0 / rho[i]) / (1 - cjVolume), 0, 1));
                 fraction[i] = std::max(fraction[i], F);
                 p[i] *= fraction[i];
+                if (unreacted_[k] && fraction[i] < 1) {
+                    const Index u = i - s.begin;
+                    p[i] += (1 - fraction[i]) * unreactedP_[u];
+                    cs[i] = fraction[i] > 0 ? std::max(cs[i], unreactedC_[u]) : unreactedC_[u];
+                }
             }
         }
     }
@@ -243,6 +260,51 @@ private:
                 throw Error(str() << "normal has a component out of the " << D << "D space", d.where("normal"));
         }
         return det;
+    }
+
+    /// The unreacted explosive of a set: its equation of state, and the energy shift from the
+    /// products' scale (which includes the chemical energy E0/rho0) to its own, e_ref - E0/rho0.
+    struct Unreacted {
+        std::unique_ptr<EquationOfState> eos;
+        Real energyShift = 0;
+        explicit operator bool() const { return static_cast<bool>(eos); }
+    };
+
+    static Unreacted readUnreacted(const Dictionary& material, const Dictionary& unreacted) {
+        Unreacted u;
+        u.eos = EquationOfState::New(unreacted);
+        for (const char* key : {"rho0", "E0"})
+            if (!material.found(key))
+                throw Error(str() << "an explosive with an 'unreacted' state needs '" << key
+                                  << "' (the products' reference density and detonation energy per volume)",
+                            material.where());
+        const Real rho0 = material.getScalar("rho0", Dimensions::density());
+        const Real chemical = material.getScalar("E0", Dimensions::pressure()) / rho0;
+        // e_ref: p_unreacted(rho0, e_ref) = 0, the charge at rest (p is linear in e at fixed rho
+        // for the Mie-Gruneisen, JWL and gamma-law forms; two secant steps make sure)
+        Real e0 = 0, e1 = chemical, p0 = u.eos->pressure(rho0, e0);
+        for (int iteration = 0; iteration < 2; ++iteration) {
+            const Real p1 = u.eos->pressure(rho0, e1);
+            if (p1 == p0) break;
+            const Real next = e1 - p1 * (e1 - e0) / (p1 - p0);
+            e0 = e1, p0 = p1, e1 = next;
+        }
+        if (!std::isfinite(e1) || std::abs(u.eos->pressure(rho0, e1)) > 1e-6 * std::abs(u.eos->pressure(rho0, 0)) + 1)
+            throw Error("the 'unreacted' equation of state has no zero-pressure state at the material's rho0",
+                        unreacted.where());
+        u.energyShift = e1 - chemical;
+        return u;
+    }
+
+    /// p and c of set k's unreacted explosive (unreactedP_, unreactedC_, indexed from the set's begin).
+    void unreactedState(ParticleStore<D>& store, std::size_t k) {
+        const auto& s = store.sets()[k];
+        const Index n = s.end - s.begin;
+        const auto& e = store.scalar("e");
+        unreactedE_.resize(n), unreactedP_.resize(n), unreactedC_.resize(n);
+        for (Index u = 0; u < n; ++u) unreactedE_[u] = e[s.begin + u] + unreacted_[k].energyShift;
+        unreacted_[k].eos->compute(0, n, store.scalar("rho").data() + s.begin, unreactedE_.data(), unreactedP_.data(),
+                                   unreactedC_.data());
     }
 
     /// The earliest arrival of a straight detonation front at x.
@@ -401,6 +463,8 @@ private:
     const Dictionary* materials_ = nullptr;
     std::vector<Real> velocity_;  ///< detonationVelocity of each set (0: not burning)
     std::vector<Real> rho0_, cjVolume_;  ///< rho0 and the CJ relative volume (0: no compression burn)
+    std::vector<Unreacted> unreacted_;   ///< each set's unreacted explosive (none: no pressure before the burn)
+    std::vector<Real> unreactedE_, unreactedP_, unreactedC_;  ///< scratch: one set's unreacted e, p, c
     static constexpr Real never = 1e30;  ///< the lighting time of a particle nothing has lit
     std::vector<std::string> projectiles_;  ///< Held initiation: the striking sets (none: no test)
     Real heldK_ = 0;

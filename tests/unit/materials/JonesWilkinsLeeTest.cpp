@@ -94,9 +94,12 @@ TEST(JonesWilkinsLee, badInputNamesTheEntry) {
     const std::string good = "equationOfState jwl; rho0 1717; R1 4.2; R2 1.1; omega 0.34; E0 8.5e9; B 7.678e9;";
     EXPECT_NO_THROW(EquationOfState::New(Dictionary::readString(good + " A 524.2e9;")));
     for (const std::string& bad : std::vector<std::string>{good + " A -1;", good,
-                                                          "equationOfState jwl; rho0 1717; A 5e11; B 7e9; R1 4.2; R2 1.1; omega 0.34;"}) {
+                                                          "equationOfState jwl; rho0 1717; A 5e11; B 7e9; R1 4.2; R2 1.1; omega 0;"}) {
         EXPECT_THROW(EquationOfState::New(Dictionary::readString(bad)), Error) << bad;
     }
+    // an unreacted explosive's set: negative B, no E0
+    EXPECT_NO_THROW(EquationOfState::New(
+        Dictionary::readString("equationOfState jwl; rho0 1717; A 7.8e13; B -5.031e9; R1 11.3; R2 1.13; omega 0.89;")));
     try {
         EquationOfState::New(Dictionary::readString(good + " A -1;"));
     } catch (const Error& e) {

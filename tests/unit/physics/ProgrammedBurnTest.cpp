@@ -5,6 +5,7 @@
 // Held initiation: a flat-ended rod of known width and speed touching a block lights it from the
 // contact point exactly when v^2 d >= k, and the log holds the v0 and d it estimated.
 
+#include "materials/EquationOfState.hpp"
 #include "physics/Package.hpp"
 
 #include <gtest/gtest.h>
@@ -110,6 +111,47 @@ TEST(ProgrammedBurn, fractionRampsNeverFallsAndScalesOnlyTheExplosive) {
     for (Index i = 0; i < 100; ++i) EXPECT_EQ(fraction[i], before[i]);
     c.burn(10 * t);
     for (Index i = 0; i < 100; ++i) EXPECT_EQ(p[i], 1) << "burnt through";
+}
+
+// With an `unreacted` equation of state, p = F p_products + (1 - F) p_unreacted(rho, e - E0/rho0 +
+// e_ref), e_ref the zero-pressure energy at rho0: the charge at rest has p = 0 before the front
+// (F = 0) and the mixture within the ramp; c is the unreacted one before the burn.
+TEST(ProgrammedBurn, unreactedExplosiveHasItsOwnStateBeforeTheBurn) {
+    // unreacted: a JWL of the unreacted form (large A, negative B; its cold pressure at rho0 is
+    // 0.55 GPa, so e_ref = -6.1e5 J/kg)
+    const char* materials =
+        "explosive { equationOfState idealGas; gamma 3; detonationVelocity 8000 [m/s]; rho0 1000; E0 4e9;"
+        "  unreacted { equationOfState jwl; rho0 1000; A 7.8e13; B -5.031e9; R1 11.3; R2 1.13; omega 0.89; } }"
+        "inert { equationOfState idealGas; gamma 1.4; }";
+    BurnCase c("sets (charge); burnWidth 2; detonators { p { type point; position (0 0 0) [m]; } }", materials);
+    auto& rho = c.store.addScalarField("rho", Dimensions::density());
+    auto& cs = c.store.addScalarField("cs", Dimensions::velocity());
+    std::fill(rho.begin(), rho.end(), 1100);
+    std::fill(cs.begin(), cs.end(), 1.0);
+    c.package->initialise(c.store);
+    const auto unreacted = EquationOfState::New(Dictionary::readString(
+        "equationOfState jwl; rho0 1000; A 7.8e13; B -5.031e9; R1 11.3; R2 1.13; omega 0.89;", "materialProperties"));
+    // the zero-pressure energy at rest: p_unreacted(1000, e_ref) = 0
+    const Real eRef = -unreacted->pressure(1000, 0) / (unreacted->pressure(1000, 1) - unreacted->pressure(1000, 0));
+    const Real shift = eRef - 4e9 / 1000;
+    const Real D = 8000, width = 2 * 0.13, t = 0.5 / D;
+    c.burn(t);
+    const auto& fraction = c.store.scalar("burnFraction");
+    const auto& p = c.store.scalar("p");
+    int unlit = 0, partial = 0;
+    for (Index i = 0; i < 100; ++i) {
+        const Real F = fraction[i], pu = unreacted->pressure(1100, 4e6 + shift);
+        EXPECT_NEAR(p[i], F * 1.0 + (1 - F) * pu, 1e-9 * std::abs(pu)) << i;
+        if (F == 0) {
+            EXPECT_EQ(cs[i], unreacted->soundSpeed(1100, 4e6 + shift));
+            ++unlit;
+        }
+        partial += F > 0 && F < 1;
+    }
+    EXPECT_GT(unlit, 0);
+    EXPECT_GT(partial, 0);
+    EXPECT_GT(std::abs(eRef), 1e5) << "the unreacted JWL's cold pressure at rho0 is not 0";
+    EXPECT_NEAR(unreacted->pressure(1000, eRef), 0, 1e-6) << "e_ref is the state at rest";
 }
 
 // With rho0 and cjPressure (gamma = rho0 D^2 / P_CJ - 1 = 3, V_CJ = 3/4), a particle within one

@@ -21,11 +21,12 @@ STATE = jwl(*COMPOSITION_B)
 CJ = chapman_jouguet(STATE, RHO0, 8.5e9 / RHO0)
 WAVE = taylor_wave(STATE, CJ)
 D = 7980.0  # the programmed burn's detonationVelocity (CJ: 7979.85 m/s)
-# measured (README.md) at 2.5 us (the larger errors; 5 us: 0.0010, 0.0014, 0.0006, +0.05 %,
-# -0.17 h): L1(p)/P_CJ 0.0019, L1(u)/u_CJ 0.0030, L1(rho)/rho_CJ 0.0012, plateau +0.09 %, front
-# -0.20 h, the peak +3.8 % of P_CJ at 5 us (the task's target: 10 %), dE/E0 +4.9e-5; limits about 1.2x
-LIMITS = {"L1(p)": 0.0023, "L1(u)": 0.0036, "L1(rho)": 0.0015, "plateau": 0.0011, "front": 0.5, "peak": 0.046,
-          "energy": 5.9e-5}
+# measured (README.md) at 2.5 us (the larger errors; 5 us: 0.0012, 0.0017, 0.0008, +0.08 %,
+# +0.60 h, peak -2.4 %): L1(p)/P_CJ 0.0024, L1(u)/u_CJ 0.0034, L1(rho)/rho_CJ 0.0014, plateau
+# +0.15 %, front +0.55 h, the peak -5.5 % of P_CJ (the task's target: 10 %), dE/E0 +4.5e-5 at
+# 5 us; limits about 1.2x
+LIMITS = {"L1(p)": 0.0029, "L1(u)": 0.0041, "L1(rho)": 0.0017, "plateau": 0.0018, "front": 0.75, "peak": 0.066,
+          "energy": 5.4e-5}
 
 case = os.path.abspath(sys.argv[1])
 print(f"exact: D {CJ['D']:.2f} m/s, P_CJ {CJ['p'] / 1e9:.4f} GPa, u_CJ {CJ['u']:.1f} m/s, rho_CJ {CJ['rho']:.1f} "
