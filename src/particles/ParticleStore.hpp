@@ -100,6 +100,11 @@ public:
     /// Bytes of field storage per particle (for the memory report).
     std::size_t bytesPerParticle() const;
 
+    /// The totals (M, P (D components), K, U: the layout of the conservation function object)
+    /// of particles removed from the run (physics/DomainBox.hpp); empty when none was.
+    std::vector<Real>& removedTotals() { return removedTotals_; }
+    const std::vector<Real>& removedTotals() const { return removedTotals_; }
+
 private:
     template <class T>
     struct Storage {
@@ -123,6 +128,7 @@ private:
     Storage<Vector> vectors_;
     Storage<Tensor> tensors_;
     Storage<Label> labels_;
+    std::vector<Real> removedTotals_;
 };
 
 extern template class ParticleStore<1>;

@@ -97,7 +97,7 @@ SolverCase::SolverCase(const CommandLine& args) : layout(args.caseDir()) {
 
 template <int D>
 Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
-    : case_(sphCase), log_(log), time_(*sphCase.time) {
+    : case_(sphCase), log_(log), time_(*sphCase.time), domain_(sphCase.sphProperties) {
     const fs::path startDir = case_.layout.timePath(time_.startTimeName());
     if (time_.endTime() <= time_.startTime())
         warning(str() << "endTime " << time_.endTime() << " is not after the start time " << time_.startTime()
@@ -147,6 +147,7 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
     for (const auto& f : store_.fields())
         if (std::find(required.begin(), required.end(), f.name) == required.end()) optional.push_back(f.name);
     readParticleFields(startDir, store_, optional);
+    domain_.read(startDir, store_);
     // The stored rates and derived fields are used only if every one of them was read, for every
     // set; otherwise the first evaluation computes them all.
     stateComplete_ = !store_.sets().empty();
@@ -283,6 +284,7 @@ void Solver<D>::write() {
         options.location = name;
         writeParticleFields(dir.path(), store_, options, case_.startInfo.geometry);
         writeTimeState(dir.path(), time_.state());
+        domain_.write(dir.path(), store_, time_.writePrecision());
         dir.commit();
     }
     lastWrite_ = name;
@@ -305,6 +307,7 @@ void Solver<D>::report() {
 template <int D>
 int Solver<D>::run() {
     installStopHandlers();
+    if (domain_.apply(store_, log_, time_.name(), time_.index()) > 0) stateComplete_ = false;
     // The state at the start must be complete (pressure, sound speed, rates) before the first
     // time-step vote and the first function-object sample.
     if (!stateComplete_) {
@@ -341,6 +344,8 @@ int Solver<D>::run() {
         const bool printing = time_.index() % logInterval_ == 0 || time_.writeTime() || !time_.running();
         if (printing) log_ << "Time = " << time_.name() << "\n\n";
 
+        // a removal changes the neighbours of the particles left: their rates are evaluated again
+        if (domain_.apply(store_, log_, time_.name(), time_.index()) > 0) ratesCurrent_ = false;
         for (auto& p : packages_) p->beginStep(store_, time_.index());
         const auto start = std::chrono::steady_clock::now();
         integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);
@@ -360,6 +365,11 @@ int Solver<D>::run() {
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
     log_ << "Steps: " << steps << ", particles: " << store_.size() << ", wall time " << wall << " s";
+    if (!domain_.removedBySet().empty()) {
+        long long removed = 0;
+        for (const auto& entry : domain_.removedBySet()) removed += entry.second;
+        log_ << ", " << removed << " removed at the domain box";
+    }
     if (wall > 0 && steps > 0)
         log_ << ", " << static_cast<double>(steps) * static_cast<double>(store_.size()) / wall / 1e6
              << " million particle-steps/s";

@@ -28,6 +28,7 @@
 #include "io/CaseLayout.hpp"
 #include "particles/ParticleStore.hpp"
 #include "physics/EvolvedFields.hpp"
+#include "physics/DomainBox.hpp"
 #include "physics/Integrator.hpp"
 #include "physics/Package.hpp"
 #include "postProcessing/FunctionObject.hpp"
@@ -88,6 +89,7 @@ private:
     std::vector<std::unique_ptr<Package<D>>> packages_;
     std::vector<std::pair<Stage, std::vector<Package<D>*>>> stagePackages_;  ///< run order of evaluate()
     FunctionObjectList<D> functions_;
+    DomainBox<D> domain_;         ///< particles leaving it are removed (none without `domain`)
     bool ratesCurrent_ = false;   ///< the rate fields are the derivatives of the present state
     bool stateComplete_ = false;  ///< every derived field holds a value (read back, or evaluated)
     long long logInterval_ = 1;

@@ -16,12 +16,15 @@ std::vector<Real> Conservation<D>::totals(const ParticleStore<D>& store) {
     const auto& m = store.scalar("m");
     const auto& v = store.vector("v");
     const Real* e = store.has("e") ? store.scalar("e").data() : nullptr;
-    return blockSums(0, store.size(), D + 3, [&](Index i, Real* s) {
+    std::vector<Real> sums = blockSums(0, store.size(), D + 3, [&](Index i, Real* s) {
         s[0] += m[i];
         for (int d = 0; d < D; ++d) s[1 + d] += m[i] * v[i][d];
         s[D + 1] += 0.5 * m[i] * v[i].squaredNorm();
         if (e) s[D + 2] += m[i] * e[i];
     });
+    const auto& removed = store.removedTotals();
+    for (std::size_t k = 0; k < removed.size() && k < sums.size(); ++k) sums[k] += removed[k];
+    return sums;
 }
 
 template <int D>

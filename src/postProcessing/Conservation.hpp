@@ -10,7 +10,8 @@
 ///   (tab-separated, vectors padded to 3 components), with the relative change of E since the
 ///   first sample, (E - E_0) / E_0. The sums are thread-count independent (fixed blocks). In a 2D
 ///   axisymmetric case m_i is a ring's mass: M and E are the 3D totals, P_z the axial momentum
-///   (P_r has no meaning there). Without the field `e` (free motion), U = 0.
+///   (P_r has no meaning there). Without the field `e` (free motion), U = 0. Particles removed
+///   at the domain box (physics/DomainBox.hpp) count with the totals they took away.
 ///
 /// Usage
 ///   totals

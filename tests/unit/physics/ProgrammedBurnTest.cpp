@@ -134,7 +134,7 @@ TEST(ProgrammedBurn, unreactedExplosiveHasItsOwnStateBeforeTheBurn) {
     // the zero-pressure energy at rest: p_unreacted(1000, e_ref) = 0
     const Real eRef = -unreacted->pressure(1000, 0) / (unreacted->pressure(1000, 1) - unreacted->pressure(1000, 0));
     const Real shift = eRef - 4e9 / 1000;
-    const Real D = 8000, width = 2 * 0.13, t = 0.5 / D;
+    const Real D = 8000, t = 0.5 / D;
     c.burn(t);
     const auto& fraction = c.store.scalar("burnFraction");
     const auto& p = c.store.scalar("p");

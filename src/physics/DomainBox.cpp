@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "physics/DomainBox.hpp"
+
+#include "core/Error.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace era {
+
+namespace fs = std::filesystem;
+
+template <int D>
+DomainBox<D>::DomainBox(const Dictionary& sphProperties) {
+    if (!sphProperties.found("domain")) return;
+    if (!sphProperties.isDict("domain"))
+        throw Error("'domain' must be a dictionary: domain { min (..) [m]; max (..) [m]; }",
+                    sphProperties.where("domain"));
+    const Dictionary& dict = sphProperties.subDict("domain");
+    const Vector3 lo = dict.getVector("min", Dimensions::length()), hi = dict.getVector("max", Dimensions::length());
+    for (int d = 0; d < D; ++d) {
+        if (!std::isfinite(lo[d]) || !std::isfinite(hi[d]) || !(lo[d] < hi[d]))
+            throw Error(str() << "the domain box needs min < max in each of the " << D << " components; component "
+                              << d << " has min " << lo[d] << ", max " << hi[d],
+                        dict.where("max"));
+        min_[d] = lo[d];
+        max_[d] = hi[d];
+    }
+    active_ = true;
+}
+
+template <int D>
+Index DomainBox<D>::apply(ParticleStore<D>& store, std::ostream& log, const std::string& timeName, long long step) {
+    if (!active_) return 0;
+    const auto& x = store.vector("x");
+    std::vector<char> outside(store.size(), 0);
+    Index count = 0;
+    for (Index i = 0; i < store.size(); ++i) {
+        if (!x[i].allFinite()) continue;  // the state check's business
+        if (((x[i] - min_).array() < 0).any() || ((x[i] - max_).array() > 0).any()) outside[i] = 1, ++count;
+    }
+    if (count == 0) return 0;
+    auto& ledger = store.removedTotals();
+    ledger.resize(D + 3, 0);
+    const auto& m = store.scalar("m");
+    const auto& v = store.vector("v");
+    const Real* e = store.has("e") ? store.scalar("e").data() : nullptr;
+    log << "Domain box: removed " << count << " particle" << (count == 1 ? "" : "s") << " at time " << timeName
+        << " (step " << step << "):";
+    for (const auto& s : store.sets()) {
+        Index inSet = 0;
+        for (Index i = s.begin; i < s.end; ++i) {
+            if (!outside[i]) continue;
+            ++inSet;
+            ledger[0] += m[i];
+            for (int d = 0; d < D; ++d) ledger[1 + d] += m[i] * v[i][d];
+            ledger[D + 1] += 0.5 * m[i] * v[i].squaredNorm();
+            if (e) ledger[D + 2] += m[i] * e[i];
+        }
+        if (inSet > 0) {
+            removedBySet_[s.name] += inSet;
+            log << " " << s.name << " " << inSet << " (" << removedBySet_[s.name] << " so far)";
+        }
+    }
+    log << "\n";
+    store.remove(outside);
+    return count;
+}
+
+template <int D>
+void DomainBox<D>::write(const fs::path& timeDir, const ParticleStore<D>& store, int precision) const {
+    if (removedBySet_.empty()) return;
+    fs::create_directories(timeDir / "uniform");
+    const fs::path file = timeDir / "uniform" / "removedParticles";
+    std::ofstream out(file);
+    char number[40];
+    auto full = [&](Real value) {
+        std::snprintf(number, sizeof number, "%.*g", std::max(precision, 17), value);
+        return std::string(number);
+    };
+    out << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
+        << "    location    \"uniform\";\n    object      removedParticles;\n}\n\n"
+        << "// particles removed at the domain box, by set, and the totals they took away\n"
+        << "// (mass, momentum, kinetic, internal: added to the conservation totals)\n"
+        << "sets\n{\n";
+    for (const auto& [name, count] : removedBySet_) out << "    " << name << " " << count << ";\n";
+    out << "}\ntotals (";
+    const auto& ledger = store.removedTotals();
+    for (std::size_t k = 0; k < ledger.size(); ++k) out << (k ? " " : "") << full(ledger[k]);
+    out << ");\n";
+    if (!out) throw Error(str() << "cannot write " << file.string());
+}
+
+template <int D>
+void DomainBox<D>::read(const fs::path& timeDir, ParticleStore<D>& store) {
+    const fs::path file = timeDir / "uniform" / "removedParticles";
+    if (!fs::exists(file)) return;
+    const Dictionary dict = Dictionary::readFile(file);
+    const Dictionary& sets = dict.subDict("sets");
+    for (const auto& name : sets.keys()) removedBySet_[name] = sets.get<long long>(name);
+    const auto totals = dict.get<std::vector<Real>>("totals");
+    if (totals.size() != static_cast<std::size_t>(D + 3))
+        throw Error(str() << "'totals' must have " << D + 3 << " numbers (mass, " << D
+                          << " momentum components, kinetic, internal), not " << totals.size(),
+                    dict.where("totals"));
+    store.removedTotals() = totals;
+}
+
+template class DomainBox<1>;
+template class DomainBox<2>;
+template class DomainBox<3>;
+
+}  // namespace era

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   The box a run's particles live in (`domain` in constant/sphProperties). At the start of each
+///   step, particles whose position has left the box are removed from the run: a jet that leaves
+///   through the far side of a target, fragments flying off, that the case no longer needs to
+///   compute. Every removal is logged (time, step, the count of each set) and the totals the
+///   removed particles take away (mass, momentum, kinetic and internal energy) are kept in the
+///   store's ledger (ParticleStore::removedTotals), so that the conservation function object's
+///   totals still include them. The ledger and the counts are written with each time directory
+///   (uniform/removedParticles) and read back on restart. A particle with a non-finite position
+///   is left alone: the solver's state check diagnoses it. Without a `domain` entry nothing is
+///   removed. Boxes are inclusive (a particle on a face stays), components beyond the case
+///   dimension are ignored.
+///
+/// Usage (constant/sphProperties)
+///   domain { min (-0.03 -0.25 0) [m]; max (0.03 0.1 0) [m]; }
+
+#include "core/Dictionary.hpp"
+#include "particles/ParticleStore.hpp"
+
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <string>
+
+namespace era {
+
+template <int D>
+class DomainBox {
+public:
+    using Vector = typename Dim<D>::Vector;
+
+    /// The box of `domain` in sphProperties; inactive when the entry is absent.
+    explicit DomainBox(const Dictionary& sphProperties);
+
+    bool active() const { return active_; }
+
+    /// Remove the particles outside the box; log the removal (when any) to `log`. Returns how many.
+    Index apply(ParticleStore<D>& store, std::ostream& log, const std::string& timeName, long long step);
+
+    /// The ledger in timeDir/uniform/removedParticles (nothing when no particle was removed).
+    void write(const std::filesystem::path& timeDir, const ParticleStore<D>& store, int precision) const;
+    /// The ledger of a start directory, into the store (none when the file is absent).
+    void read(const std::filesystem::path& timeDir, ParticleStore<D>& store);
+
+    /// Particles removed so far, by set.
+    const std::map<std::string, long long>& removedBySet() const { return removedBySet_; }
+
+private:
+    bool active_ = false;
+    Vector min_ = Vector::Zero(), max_ = Vector::Zero();
+    std::map<std::string, long long> removedBySet_;
+};
+
+}  // namespace era
