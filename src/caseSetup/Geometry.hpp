@@ -2,8 +2,8 @@
 #pragma once
 /// Description
 ///   Geometry primitives that eraCaseSetup fills with particles, chosen by `type` through the
-///   `geometry` registry: box, cylinder, sphere, annulus, polygon, and the composites union and
-///   difference. Each answers "is this point inside?" and gives a bounding box; coordinates are
+///   `geometry` registry: box, cylinder, sphere, annulus, polygon, revolution, and the composites
+///   union, difference and intersection. Each answers "is this point inside?" and gives a bounding box; coordinates are
 ///   3-vectors whose components beyond the case dimension are 0 (points read from a dictionary
 ///   are truncated that way, so `(x y 1)` in a 2D case is `(x y 0)`). Points on the surface count
 ///   as inside (polygon edges excepted: the even-odd rule decides there).
@@ -18,7 +18,7 @@
 /// Usage (the `geometry` block of a body of system/caseSetupDict)
 ///   geometry
 ///   {
-///       type      box;                 // box cylinder sphere annulus polygon union difference
+///       type      box;                 // box cylinder sphere annulus polygon revolution union ...
 ///       min       (0 0 0) [mm];
 ///       max       (100 2 0) [mm];
 ///       transform { rotate { axis (0 0 1); angle 30; } translate (0 5 0) [mm]; }
@@ -34,6 +34,9 @@
 ///                { centre; innerRadius; outerRadius; }           2D ring (not 1D)
 ///     polygon    { points ((x y 0) ...); }                   2D, even-odd rule, >= 3 points;
 ///                { points (...); extrude (zmin zmax); }      3D prism (not 1D)
+///     revolution { points ((r z 0) ...); origin; direction; }   a (r, z) profile, r >= 0, turned
+///                                                            about the axis: 3D solid, 2D its
+///                                                            axial section (Revolution.hpp)
 ///     union      { shapes { a {type ..;} b {type ..;} } }    inside any
 ///     difference { shapes { a {type ..;} b {..} c {..} } }   inside a and none of the others
 ///     intersection { shapes { a {type ..;} b {..} } }        inside all

@@ -5,9 +5,11 @@
 #include "caseSetup/GeometryInput.hpp"
 #include "caseSetup/Lattice.hpp"
 #include "caseSetup/TransformedGeometry.hpp"
+#include "core/Registry.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numbers>
 
@@ -42,6 +44,8 @@ struct Body {
     std::vector<std::pair<Real, Real>> profile;  ///< (coordinate, speed), increasing coordinate
     Real totalEnergy = -1;           ///< totalEnergy given (>= 0): e = totalEnergy / body mass
     Real cellVolume = 0;
+    bool anchored = false;           ///< generated: the lattice has a cell corner at latticeOrigin
+    Vector3 latticeOrigin = Vector3::Zero();  ///< in the shape's own frame (inside all transforms)
     std::vector<Vector3> points;  ///< world positions, 3 components
 };
 
@@ -52,16 +56,13 @@ Real readPositive(const Dictionary& dict, const std::string& key, const Dimensio
     return value;
 }
 
+/// The entries every body has (all but name, material, geometry and transform), from a body
+/// dictionary or a generator's part dictionary; `rhoDefault` and `eDefault` (a generator's) are
+/// used when `rho`, or both `e` and `totalEnergy`, are absent.
 template <int D>
-Body readBody(const Dictionary& bodies, const std::string& name, const Dictionary& defaults, bool axisymmetric) {
-    if (!bodies.isDict(name))
-        throw Error(str() << "Entry '" << name << "' of 'bodies' must be a body dictionary { material ..; geometry {..} .. }",
-                    bodies.where(name));
-    const Dictionary& dict = bodies.subDict(name);
-    Body b;
-    b.name = name;
-    b.material = dict.get<std::string>("material");
-
+void readBodyEntries(Body& b, const Dictionary& dict, const Dictionary& defaults,
+                     const std::optional<Real>& rhoDefault = {}, const std::optional<Real>& eDefault = {}) {
+    const std::string& name = b.name;
     if (dict.found("dx"))
         b.dx = readPositive(dict, "dx", Dimensions::length(), " m");
     else if (defaults.found("dx"))
@@ -80,7 +81,8 @@ Body readBody(const Dictionary& bodies, const std::string& name, const Dictionar
                           << "D); use 'lattice cartesian;'",
                     dict.where("lattice"));
 
-    b.rho = readPositive(dict, "rho", Dimensions::density(), " kg/m^3");
+    b.rho = rhoDefault && !dict.found("rho") ? *rhoDefault
+                                             : readPositive(dict, "rho", Dimensions::density(), " kg/m^3");
     b.v = dict.getVectorOrDefault("v", Dimensions::velocity(), Vector3::Zero());
     for (int k = D; k < 3; ++k)
         if (b.v[k] != 0) {
@@ -90,7 +92,8 @@ Body readBody(const Dictionary& bodies, const std::string& name, const Dictionar
             break;
         }
     b.v = truncateToDim(b.v, D);
-    b.e = dict.getScalarOrDefault("e", Dimensions::specificEnergy(), 0);
+    const bool energyGiven = dict.found("e") || dict.found("totalEnergy");
+    b.e = dict.getScalarOrDefault("e", Dimensions::specificEnergy(), eDefault && !energyGiven ? *eDefault : 0);
     if (!std::isfinite(b.e)) throw Error("'e' must be finite", dict.where("e"));
     if (const Dictionary* radial = dict.findDict("radialVelocity")) {
         b.radial = true;
@@ -131,18 +134,59 @@ Body readBody(const Dictionary& bodies, const std::string& name, const Dictionar
         if (!(b.totalEnergy >= 0) || !std::isfinite(b.totalEnergy))
             throw Error("'totalEnergy' must be >= 0", dict.where("totalEnergy"));
     }
+}
 
+/// World bounding box of the body's shape; in an axisymmetric case an error if it reaches r < 0.
+template <int D>
+void placeBody(Body& b, const Dictionary& dict, bool axisymmetric) {
+    b.worldBox = b.shape->bounds();
+    if (axisymmetric && b.worldBox.min[0] < -1e-9 * b.dx)
+        throw Error(str() << "Body '" << b.name << "' extends to r = " << b.worldBox.min[0]
+                          << " m, below the axis r = 0 of an axisymmetric case (x = (r, z), r >= 0); its bounding box is "
+                          << vectorString(b.worldBox.min, D) << " to " << vectorString(b.worldBox.max, D) << " m",
+                    dict.where("geometry"));
+}
+
+template <int D>
+Body readBody(const Dictionary& bodies, const std::string& name, const Dictionary& defaults, bool axisymmetric) {
+    if (!bodies.isDict(name))
+        throw Error(str() << "Entry '" << name << "' of 'bodies' must be a body dictionary { material ..; geometry {..} .. }",
+                    bodies.where(name));
+    const Dictionary& dict = bodies.subDict(name);
+    Body b;
+    b.name = name;
+    b.material = dict.get<std::string>("material");
+    readBodyEntries<D>(b, dict, defaults);
     b.shape = Geometry::New(dict.subDict("geometry"), D);
     if (dict.found("transform"))
         b.shape = std::make_unique<TransformedGeometry>(std::move(b.shape),
                                                         RigidTransform::read(dict.subDict("transform"), D));
-    b.worldBox = b.shape->bounds();
-    if (axisymmetric && b.worldBox.min[0] < -1e-9 * b.dx)
-        throw Error(str() << "Body '" << name << "' extends to r = " << b.worldBox.min[0]
-                          << " m, below the axis r = 0 of an axisymmetric case (x = (r, z), r >= 0); its bounding box is "
-                          << vectorString(b.worldBox.min, D) << " to " << vectorString(b.worldBox.max, D) << " m",
-                    dict.where("geometry"));
+    placeBody<D>(b, dict, axisymmetric);
     return b;
+}
+
+/// A generator's body: its part dictionary's entries with the generator's shape and defaults.
+template <int D>
+Body readGeneratedBody(GeneratedBody& g, const Dictionary& defaults, bool axisymmetric) {
+    Body b;
+    b.name = g.name;
+    b.material = g.material;
+    readBodyEntries<D>(b, *g.properties, defaults, g.rho, g.e);
+    b.shape = std::move(g.shape);
+    b.anchored = true;
+    b.latticeOrigin = g.latticeOrigin;
+    placeBody<D>(b, *g.properties, axisymmetric);
+    return b;
+}
+
+/// Lower `box.min` onto the lattice of cell corners through `origin` (spacing dx; for the
+/// hexagonal lattice two rows, 2 dy, in y, so that row parity and the x offsets are kept).
+BoundingBox anchoredBox(BoundingBox box, const Vector3& origin, Real dx, bool hexagonal, int dim) {
+    for (int k = 0; k < dim; ++k) {
+        const Real spacing = k == 1 && hexagonal ? dx * std::sqrt(3.0) : dx;
+        box.min[k] = origin[k] + std::floor((box.min[k] - origin[k]) / spacing) * spacing;
+    }
+    return box;
 }
 
 /// Piecewise-linear interpolation in a (coordinate, speed) table, constant beyond its ends.
@@ -167,7 +211,9 @@ void fillBody(Body& body, const std::vector<Body>& earlier, const Dictionary& di
         local = &moved->shape();
     }
     const bool identity = T.R == Eigen::Matrix3d::Identity() && T.t == Vector3::Zero();
-    const BoundingBox localBox = local->bounds();
+    const BoundingBox localBox = body.anchored ? anchoredBox(local->bounds(), body.latticeOrigin, body.dx,
+                                                             body.lattice == Lattice::Type::hexagonal, D)
+                                               : local->bounds();
 
     std::unique_ptr<Lattice> lattice;
     try {
@@ -241,17 +287,66 @@ ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<
     if (caseSetupDict.found("dx")) readPositive(caseSetupDict, "dx", Dimensions::length(), " m");
     if (caseSetupDict.found("hdx")) readPositive(caseSetupDict, "hdx", Dimensions::none(), "");
 
-    const Dictionary& bodiesDict = caseSetupDict.subDict("bodies");
-    const std::vector<std::string> names = bodiesDict.keys();
-    if (names.empty()) throw Error("'bodies' is empty: there is nothing to fill with particles", bodiesDict.where());
+    const bool haveBodies = caseSetupDict.found("bodies"), haveGenerators = caseSetupDict.found("generators");
+    if (!haveBodies && !haveGenerators)
+        throw Error("The dictionary needs 'bodies' (or 'generators'): there is nothing to fill with particles",
+                    caseSetupDict.where());
+    const Dictionary* bodiesDict = haveBodies ? &caseSetupDict.subDict("bodies") : nullptr;
+    const Dictionary* generatorsDict = haveGenerators ? &caseSetupDict.subDict("generators") : nullptr;
 
+    // Expand the generators into bodies (read and checked before any lattice is filled).
+    std::vector<GeneratedBody> generated;
+    if (generatorsDict) {
+        if (D == 1)
+            throw Error("'generators' need a 2D or 3D case (this case is 1D)", caseSetupDict.where("generators"));
+        const GeneratorContext context{D, axisymmetric, generatorsDict};
+        for (const std::string& name : generatorsDict->keys()) {
+            if (!generatorsDict->isDict(name))
+                throw Error(str() << "Entry '" << name
+                                  << "' of 'generators' must be a generator dictionary { type ..; .. }",
+                            generatorsDict->where(name));
+            for (GeneratedBody& g : BodyGenerator::New(name, generatorsDict->subDict(name), context)->bodies())
+                generated.push_back(std::move(g));
+        }
+    }
+    const std::vector<std::string> names = bodiesDict ? bodiesDict->keys() : std::vector<std::string>{};
+    if (bodiesDict && names.empty() && generated.empty())
+        throw Error("'bodies' is empty: there is nothing to fill with particles", bodiesDict->where());
+    if (generatorsDict && !bodiesDict && generated.empty())
+        throw Error("'generators' is empty: there is nothing to fill with particles", generatorsDict->where());
+
+    // Set names are unique over bodies and generated bodies.
+    std::map<std::string, SourceLocation> taken;
+    for (const std::string& name : names) taken[name] = bodiesDict->where(name);
+    for (const GeneratedBody& g : generated) {
+        const auto [it, fresh] = taken.emplace(g.name, g.properties->where());
+        if (!fresh)
+            throw Error(str() << "Generated body '" << g.name << "' has the name of another body ("
+                              << it->second.entryPath << "); rename the generator or the body",
+                        g.properties->where());
+    }
+
+    // Dictionary order: the generators' bodies take the place of `generators` in the file.
+    const std::vector<std::string> topKeys = caseSetupDict.keys();
+    const bool generatorsFirst =
+        haveGenerators && (!haveBodies || std::find(topKeys.begin(), topKeys.end(), "generators") <
+                                              std::find(topKeys.begin(), topKeys.end(), "bodies"));
     std::vector<Body> bodies;
-    bodies.reserve(names.size());
+    bodies.reserve(names.size() + generated.size());
+    auto fillGenerated = [&] {
+        for (GeneratedBody& g : generated) {
+            Body b = readGeneratedBody<D>(g, caseSetupDict, axisymmetric);
+            fillBody<D>(b, bodies, *g.properties);
+            bodies.push_back(std::move(b));
+        }
+    };
+    if (generatorsFirst) fillGenerated();
     for (const std::string& name : names) {
-        Body b = readBody<D>(bodiesDict, name, caseSetupDict, axisymmetric);
-        fillBody<D>(b, bodies, bodiesDict.subDict(name));
+        Body b = readBody<D>(*bodiesDict, name, caseSetupDict, axisymmetric);
+        fillBody<D>(b, bodies, bodiesDict->subDict(name));
         bodies.push_back(std::move(b));
     }
+    if (!generatorsFirst) fillGenerated();
 
     ParticleStore<D> store;
     using Vector = typename Dim<D>::Vector;
@@ -306,5 +401,113 @@ ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<
 template ParticleStore<1> generateParticles<1>(const Dictionary&, std::vector<BodySummary>*);
 template ParticleStore<2> generateParticles<2>(const Dictionary&, std::vector<BodySummary>*);
 template ParticleStore<3> generateParticles<3>(const Dictionary&, std::vector<BodySummary>*);
+
+// ---- generators ---------------------------------------------------------------------------------
+
+std::unique_ptr<BodyGenerator> BodyGenerator::New(const std::string& name, const Dictionary& dict,
+                                                  const GeneratorContext& context) {
+    const std::string type = dict.get<std::string>("type");
+    return Registry::create(type, dict.where("type"), name, dict, context);
+}
+
+GeneratedBody BodyGenerator::part(const Dictionary& dict, const std::string& key, const std::string& bodyName,
+                                  const PartDefaults& defaults, bool required) {
+    GeneratedBody g;
+    g.name = bodyName;
+    if (dict.found(key)) {
+        if (!dict.isDict(key))
+            throw Error(str() << "'" << key << "' must be a part dictionary { material ..; rho ..; .. } (the "
+                              << "entries of a body without geometry)",
+                        dict.where(key));
+        g.properties = &dict.subDict(key);
+    } else {
+        if (required)
+            throw Error(str() << "The generator needs its part dictionary '" << key << "' { thickness ..; .. }",
+                        dict.where());
+        g.ownProperties = std::make_unique<Dictionary>(dict.path() + "/" + key, dict.file());
+        g.properties = g.ownProperties.get();
+    }
+    const Dictionary& p = *g.properties;
+    for (const char* computed : {"geometry", "transform"})
+        if (p.found(computed))
+            throw Error(str() << "The generator computes the geometry of '" << bodyName << "': remove '" << computed
+                              << "' from '" << key << "'",
+                        p.where(computed));
+    g.material = p.found("material") ? p.get<std::string>("material") : defaults.material;
+    if (g.material == defaults.material) {
+        g.rho = defaults.rho;
+        if (defaults.explosive) g.e = defaults.e;
+    } else if (!p.found("rho")) {
+        throw Error(str() << "'" << key << "' of material '" << g.material << "' needs its density 'rho' (the default "
+                          << defaults.rho << " kg/m^3 is that of " << defaults.material << ")",
+                    p.where("material"));
+    } else if (defaults.explosive && !p.found("e") && !p.found("totalEnergy")) {
+        throw Error(str() << "The explosive '" << key << "' of material '" << g.material
+                          << "' needs its initial specific energy: 'e' = E0/rho0 of its JWL set (for "
+                          << defaults.material << " " << defaults.e << " J/kg), or 'totalEnergy'",
+                    p.where("material"));
+    }
+    return g;
+}
+
+PartDefaults copperOFHCDefaults() { return {"copperOFHC", 8930, 0, false}; }
+PartDefaults compositionBDefaults() { return {"compositionB", 1717, 8.5e9 / 1717, true}; }
+PartDefaults steel4340Defaults() { return {"steel4340", 7830, 0, false}; }
+
+RigidTransform generatorFrame(const Vector3& origin, const Vector3& direction, const Vector3& outOfPlane,
+                              const GeneratorContext& context) {
+    RigidTransform T;
+    T.t = origin;
+    if (context.axisymmetric) {
+        if (direction[1] < 0) T.R(1, 1) = -1;
+        return T;
+    }
+    const Vector3 y = direction.normalized();
+    Vector3 z(0, 0, 1);
+    if (context.dim == 3) {
+        const Vector3 hint = outOfPlane.norm() > 0 ? outOfPlane
+                             : std::abs(y[2]) < 0.9 ? Vector3(0, 0, 1)
+                                                    : Vector3(1, 0, 0);
+        z = (hint - hint.dot(y) * y).normalized();
+    }
+    T.R.col(0) = y.cross(z);
+    T.R.col(1) = y;
+    T.R.col(2) = z;
+    return T;
+}
+
+void readGeneratorAxis(const Dictionary& dict, const GeneratorContext& context, Vector3& origin, Vector3& direction) {
+    origin = dict.found("origin") ? readPoint(dict, "origin", context.dim) : Vector3::Zero();
+    direction = dict.getVectorOrDefault("direction", Dimensions::none(), Vector3(0, 1, 0));
+    const Real norm = direction.norm();
+    if (!(norm > 0) || !std::isfinite(norm))
+        throw Error(str() << "'direction' must be a non-zero vector, found " << vectorString(direction),
+                    dict.where("direction"));
+    if (context.dim == 2 && direction[2] != 0)
+        throw Error(str() << "In a 2D case 'direction' must lie in the x-y plane, found " << vectorString(direction),
+                    dict.where("direction"));
+    direction /= norm;
+    if (context.axisymmetric) {
+        if (origin[0] != 0)
+            throw Error(str() << "In an axisymmetric case the axis is r = 0: 'origin' must be (0 z 0), found "
+                              << vectorString(origin, 2) << " m",
+                        dict.where("origin"));
+        if (std::abs(std::abs(direction[1]) - 1) > 1e-12)
+            throw Error(str() << "In an axisymmetric case 'direction' must be the axis, (0 1 0) or (0 -1 0), found "
+                              << vectorString(direction),
+                        dict.where("direction"));
+        direction = Vector3(0, direction[1] > 0 ? 1 : -1, 0);
+    }
+}
+
+Real readInRange(const Dictionary& dict, const std::string& key, Real lo, Real hi, bool closedAbove,
+                 const std::string& unit) {
+    const Real value = dict.getScalar(key, Dimensions::none());
+    if (!(value > lo && (closedAbove ? value <= hi : value < hi)))
+        throw Error(str() << "'" << key << "' must satisfy " << lo << " < " << key << (closedAbove ? " <= " : " < ")
+                          << hi << unit << ", found " << value,
+                    dict.where(key));
+    return value;
+}
 
 }  // namespace era

@@ -88,7 +88,7 @@ TEST(DomainBox, withoutTheEntryNothingIsRemoved) {
 }
 
 TEST(DomainBox, badBoxesNameTheEntry) {
-    for (const std::string& bad : {"domain { min (0 0 0); max (1 0 0); }", "domain { min (0 0 0); }", "domain 1;"}) {
+    for (const char* bad : {"domain { min (0 0 0); max (1 0 0); }", "domain { min (0 0 0); }", "domain 1;"}) {
         try {
             DomainBox<2> domain(Dictionary::readString(bad, "sphProperties"));
             ADD_FAILURE() << bad << " was accepted";
