@@ -5,7 +5,11 @@
 ///   Each explosive particle is lit at
 ///       t_l,i = min over detonators (t_d + distance(x_i, detonator) / D),
 ///   the straight-line path from a point, a line segment or a plane (each with its time t_d), D
-///   the `detonationVelocity` of the particle's material. From then on its burn fraction grows
+///   the `detonationVelocity` of the particle's material, where that path runs through explosive;
+///   where it does not (behind an inert insert, a wave shaper, a void), along the shortest path
+///   through the explosive particles of all the burning sets (physics/DetonationPaths.hpp: a
+///   discrete eikonal solve; `lightingPaths straight` keeps the straight line everywhere, as
+///   LS-DYNA's programmed burn does). From then on its burn fraction grows
 ///       F_i = min(1, (t - t_l,i) D / (burnWidth h_i)),
 ///   never decreasing, and in the `burn` stage (after the equation of state) its pressure becomes
 ///   F_i p(rho_i, e_i) of the products' equation of state (JWL, or a gamma law). A material with
@@ -41,7 +45,7 @@
 ///   particle spacing (the set's surface; in r-z twice the largest radius plus a spacing, in 3D
 ///   twice the largest distance from the section's axis plus a spacing). If v0^2 d >= k the set
 ///   is lit at that time from the contact point (the mean position of the touched explosive
-///   particles) and burns from there as from a point detonator. Every evaluation is a row of
+///   particles) and burns from there as from a point detonator (around inserts too). Every evaluation is a row of
 ///   postProcessing/<package>/<start time>/held.dat (time, contact point, v0, d, v0^2 d, k,
 ///   initiated), and the initiation is logged. The test applies to a set that no detonator
 ///   lights (one that a detonator lights is never tested); until the impact lights it, its
@@ -55,6 +59,7 @@
 ///       {
 ///           sets        (charge);            // the explosive sets (materials with detonationVelocity)
 ///           burnWidth   1.5;                 // the front's width in smoothing lengths (default 1.5)
+///           lightingPaths aroundInserts;     // aroundInserts (default) | straight
 ///           detonators
 ///           {
 ///               top    { type point; position (0 0.1 0) [m]; time 0 [s]; }
@@ -68,6 +73,7 @@
 
 #include "materials/EquationOfState.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "physics/DetonationPaths.hpp"
 #include "physics/Package.hpp"
 
 #include <algorithm>
@@ -93,6 +99,9 @@ public:
         if (!(burnWidth_ > 0) || !std::isfinite(burnWidth_))
             throw Error(str() << "burnWidth must be > 0 (smoothing lengths), not " << burnWidth_,
                         dict.where("burnWidth"));
+        aroundInserts_ = dict.getWordOrDefault("lightingPaths", {"aroundInserts", "straight"}, "aroundInserts") ==
+                         "aroundInserts";
+        axisymmetric_ = context.geometry == "axisymmetric";
         if (const Dictionary* initiation = dict.findDict("initiation")) {
             initiation->getWord("type", {"held"});
             if (D == 1)
@@ -109,7 +118,6 @@ public:
                 throw Error("sampleDepth must be > 0 (smoothing lengths)", initiation->where("sampleDepth"));
             if (!(heldK_ > 0)) throw Error("k must be > 0 (Held: v0^2 d >= k)", initiation->where("k"));
             projectilesWhere_ = initiation->where("projectiles");
-            axisymmetric_ = context.geometry == "axisymmetric";
             logDirectory_ =
                 std::filesystem::path(context.postProcessing.empty() ? "postProcessing" : context.postProcessing) /
                 name / (context.startTime.empty() ? std::string("0") : context.startTime);
@@ -174,7 +182,7 @@ public:
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
             for (Index i = s.begin; i < s.end; ++i) {
-                if (!read) lighting[i] = lightingTime(x[i], velocity_[k]);
+                if (!read) lighting[i] = straightArrival(x[i], velocity_[k]).time;
                 if (fraction[i] == 0 && !(e[i] > 0))
                     throw Error(str() << "explosive set '" << s.name << "' has an unburnt particle with e = " << e[i]
                                       << " J/kg: its chemical energy is its initial internal energy; give the body "
@@ -182,6 +190,9 @@ public:
                                 where_);
             }
         }
+        if (!read && aroundInserts_ && !detonators_.empty())
+            lightAroundInserts(
+                store, [&](const Vector& x, Real velocity) { return straightArrival(x, velocity); }, false);
     }
 
     std::vector<Stage> stages() const override { return {Stage::burn}; }
@@ -307,9 +318,17 @@ private:
                                    unreactedC_.data());
     }
 
+    /// A straight front's arrival at a particle: its time, the time and distance of the detonator
+    /// it comes from.
+    struct Arrival {
+        Real time = never;
+        Real start = 0;
+        Real distance = great;
+    };
+
     /// The earliest arrival of a straight detonation front at x.
-    Real lightingTime(const Vector& x, Real velocity) const {
-        Real earliest = never;
+    Arrival straightArrival(const Vector& x, Real velocity) const {
+        Arrival earliest;
         for (const auto& det : detonators_) {
             Real distance = 0;
             switch (det.type) {
@@ -322,9 +341,49 @@ private:
                     break;
                 }
             }
-            earliest = std::min(earliest, det.time + distance / velocity);
+            if (det.time + distance / velocity < earliest.time) earliest = {det.time + distance / velocity, det.time, distance};
         }
         return earliest;
+    }
+
+    /// The lighting times of every burning set's particles along the shortest paths through the
+    /// explosive (DetonationPaths), from the straight arrivals `arrival(x, D)`: a particle within
+    /// the paths' stencil of its detonator is a source (its straight time is exact). With
+    /// `keepEarlier` a particle keeps an earlier time it has (an impact lighting a charge that
+    /// another front may already have lit).
+    template <class ArrivalAt>
+    void lightAroundInserts(ParticleStore<D>& store, ArrivalAt&& arrival, bool keepEarlier) {
+        const auto& x = store.vector("x");
+        const auto& m = store.scalar("m");
+        const auto& rho = store.scalar("rho");
+        const auto& h = store.scalar("h");
+        auto& lighting = store.scalar("lightingTime");
+        const typename DetonationPaths<D>::Options options;
+        std::vector<Vector> px;
+        std::vector<Real> spacing, slowness, straight, start;
+        std::vector<char> source;
+        std::vector<Index> index;
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const auto& s = store.sets()[k];
+            if (!burns(s.name)) continue;
+            for (Index i = s.begin; i < s.end; ++i) {
+                // the particle's spacing: its volume's side (r-z: of its areal mass m / (2 pi r))
+                const Real mass =
+                    axisymmetric_ ? m[i] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[i][0]), 0.25 * h[i])) : m[i];
+                const Arrival a = arrival(x[i], velocity_[k]);
+                px.push_back(x[i]);
+                spacing.push_back(std::pow(mass / rho[i], 1.0 / D));
+                slowness.push_back(1 / velocity_[k]);
+                straight.push_back(a.time);
+                start.push_back(a.start);
+                source.push_back(a.distance <= options.stencil * spacing.back() ? 1 : 0);
+                index.push_back(i);
+            }
+        }
+        const std::vector<Real> times =
+            DetonationPaths<D>::lightingTimes(px, spacing, slowness, straight, start, source, options);
+        for (std::size_t n = 0; n < index.size(); ++n)
+            lighting[index[n]] = keepEarlier ? std::min(lighting[index[n]], times[n]) : times[n];
     }
 
     bool burns(const std::string& set) const { return std::find(sets_.begin(), sets_.end(), set) != sets_.end(); }
@@ -438,8 +497,15 @@ private:
         std::cout << "programmedBurn: Held initiation of set '" << set.name << "' at t = " << t << " s, x = ("
                   << contact.transpose() << ") m: v0 = " << v0 << " m/s, d = " << d << " m, v0^2 d = " << criterion
                   << " m^3/s^2 >= k = " << heldK_ << std::endl;
-        for (Index i = set.begin; i < set.end; ++i)
-            lighting[i] = std::min(lighting[i], t + (x[i] - contact).norm() / velocity_[k]);
+        if (aroundInserts_) {
+            lightAroundInserts(store, [&](const Vector& at, Real velocity) {
+                const Real distance = (at - contact).norm();
+                return Arrival{t + distance / velocity, t, distance};
+            }, true);
+        } else {
+            for (Index i = set.begin; i < set.end; ++i)
+                lighting[i] = std::min(lighting[i], t + (x[i] - contact).norm() / velocity_[k]);
+        }
     }
 
     void writeHeld(double t, const Vector& contact, Real v0, Real d, Real criterion, bool initiated) {
@@ -460,6 +526,7 @@ private:
     SourceLocation where_;
     Real burnWidth_ = 1.5;
     std::vector<Detonator> detonators_;
+    bool aroundInserts_ = true;  ///< lighting paths through the explosive (false: straight lines)
     const Dictionary* materials_ = nullptr;
     std::vector<Real> velocity_;  ///< detonationVelocity of each set (0: not burning)
     std::vector<Real> rho0_, cjVolume_;  ///< rho0 and the CJ relative volume (0: no compression burn)

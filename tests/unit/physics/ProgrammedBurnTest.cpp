@@ -26,7 +26,7 @@ const char* const materialText =
     "inert { equationOfState idealGas; gamma 1.4; }";
 
 /// Two sets on a 2D lattice of 10 x 10 particles each: `charge` (explosive) in [0, 1)^2 and
-/// `liner` (inert) beside it; h = 0.13, e = 4e6, p = 1.
+/// `liner` (inert) beside it; h = 0.13, e = 4e6, p = 1, rho = 1000, m = rho 0.1^2.
 struct BurnCase {
     explicit BurnCase(const std::string& burn, const char* materials = materialText)
         : materialDict(Dictionary::readString(materials, "materialProperties")) {
@@ -34,6 +34,8 @@ struct BurnCase {
         store.addScalarField("h", Dimensions::length());
         store.addScalarField("e", Dimensions::specificEnergy());
         store.addScalarField("p", Dimensions::pressure());
+        store.addScalarField("m", Dimensions::mass());
+        store.addScalarField("rho", Dimensions::density());
         PackageContext context;
         context.materials = &materialDict;
         package = Package<2>::New("programmedBurn", Dictionary::readString(burn, "sphProperties"), context);
@@ -44,6 +46,8 @@ struct BurnCase {
             store.vector("x")[i] << 0.1 * (i % 10) + 0.05 + (i >= 100 ? 1.0 : 0.0), 0.1 * ((i % 100) / 10) + 0.05;
             store.scalar("h")[i] = 0.13;
             store.scalar("e")[i] = 4e6;
+            store.scalar("rho")[i] = 1000;
+            store.scalar("m")[i] = 1000 * 0.1 * 0.1;  // the lattice's spacing 0.1
         }
     }
     void burn(double t) {
