@@ -39,7 +39,9 @@
 ///   than `contactRange` (default 2, the cubic spline's reach) times the mean of the two smoothing
 ///   lengths, so that the first test sees the projectile before the impact has slowed it. The
 ///   section is the projectile particles within `sampleDepth` (default 4) h behind the foremost
-///   touching one, along their mean approach. The striking velocity v0 is the fastest approach in
+///   touching one, along their mean approach, that still move along it (sideways at most
+///   `lateralLimit`, default 0.1, of their approach speed: a head spread on the target is the
+///   impact's width, not the jet's diameter). The striking velocity v0 is the fastest approach in
 ///   the section relative to the touched explosive particles' mean velocity (the incoming jet, not
 ///   its tip slowed by the impact); the diameter d is the section's width across v0 plus one
 ///   particle spacing (the set's surface; in r-z twice the largest radius plus a spacing, in 3D
@@ -47,7 +49,12 @@
 ///   is lit at that time from the contact point (the mean position of the touched explosive
 ///   particles) and burns from there as from a point detonator (around inserts too). Every evaluation is a row of
 ///   postProcessing/<package>/<start time>/held.dat (time, contact point, v0, d, v0^2 d, k,
-///   initiated), and the initiation is logged. The test applies to a set that no detonator
+///   initiated), and the initiation is logged. A covered charge (`covers (upperPlate);`: the
+///   plates over the explosive) is tested where the projectiles strike a cover, as the ERA
+///   paper applies the criterion to the jet striking the upper plate: a strike that meets it
+///   lights the unlit explosive set nearest the contact point, at its particle nearest the
+///   contact, once the strike's shock has crossed the cover at the touched cover particles' sound
+///   speed (t + distance / c). The test applies to a set that no detonator
 ///   lights (one that a detonator lights is never tested); until the impact lights it, its
 ///   lightingTime is 1e30 (never).
 ///
@@ -66,7 +73,8 @@
 ///               face   { type plane; point (0 0 0) [m]; normal (1 0 0); time 1e-6 [s]; }
 ///               seam   { type line; start (0 0 0) [m]; end (0 0.05 0) [m]; }   // time 0
 ///           }
-///           initiation { type held; projectiles (jet); k 35 [mm^3/us^2]; }   // optional
+///           initiation { type held; projectiles (jet); k 35 [mm^3/us^2]; }   // optional;
+///                                        // covers (upperPlate): tested at the cover plate
 ///       }
 ///   }
 ///   (detonators, an initiation, or both for sets of which some have detonators)
@@ -84,6 +92,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace era {
 
@@ -112,12 +121,19 @@ public:
             heldK_ = initiation->getScalar("k", Dimensions::make(0, 3, -2));
             contactRange_ = initiation->getScalarOrDefault("contactRange", Dimensions::none(), contactRange_);
             sampleDepth_ = initiation->getScalarOrDefault("sampleDepth", Dimensions::none(), sampleDepth_);
+            lateralLimit_ = initiation->getScalarOrDefault("lateralLimit", Dimensions::none(), lateralLimit_);
+            if (!(lateralLimit_ >= 0))
+                throw Error("lateralLimit must be >= 0 (a fraction of the approach speed)", initiation->where("lateralLimit"));
             if (!(contactRange_ > 0))
                 throw Error("contactRange must be > 0 (smoothing lengths)", initiation->where("contactRange"));
             if (!(sampleDepth_ > 0))
                 throw Error("sampleDepth must be > 0 (smoothing lengths)", initiation->where("sampleDepth"));
             if (!(heldK_ > 0)) throw Error("k must be > 0 (Held: v0^2 d >= k)", initiation->where("k"));
             projectilesWhere_ = initiation->where("projectiles");
+            if (initiation->found("covers")) {
+                covers_ = initiation->get<std::vector<std::string>>("covers");
+                coversWhere_ = initiation->where("covers");
+            }
             logDirectory_ =
                 std::filesystem::path(context.postProcessing.empty() ? "postProcessing" : context.postProcessing) /
                 name / (context.startTime.empty() ? std::string("0") : context.startTime);
@@ -145,6 +161,10 @@ public:
     void initialise(ParticleStore<D>& store) override {
         requireSets(store, sets_, "particle set", where_);
         requireSets(store, projectiles_, "projectile set", projectilesWhere_);
+        requireSets(store, covers_, "cover set", coversWhere_);
+        coverSets_.clear();
+        for (std::size_t k = 0; k < store.sets().size(); ++k)
+            if (std::find(covers_.begin(), covers_.end(), store.sets()[k].name) != covers_.end()) coverSets_.push_back(k);
         velocity_.assign(store.sets().size(), 0);
         rho0_.assign(store.sets().size(), 0);
         cjVolume_.assign(store.sets().size(), 0);
@@ -200,8 +220,12 @@ public:
     void run(Stage, ParticleStore<D>& store, double t) override {
         if (!projectiles_.empty() && t > lastEvaluation_) {
             lastEvaluation_ = t;
-            for (std::size_t k = 0; k < store.sets().size(); ++k)
-                if (burns(store.sets()[k].name)) testHeld(store, k, t);
+            if (coverSets_.empty()) {
+                for (std::size_t k = 0; k < store.sets().size(); ++k)
+                    if (burns(store.sets()[k].name)) testHeld(store, k, t);
+            } else {
+                testHeldCovered(store, t);
+            }
         }
         const auto& lighting = store.scalar("lightingTime");
         const auto& h = store.scalar("h");
@@ -391,26 +415,32 @@ private:
         return std::find(projectiles_.begin(), projectiles_.end(), set) != projectiles_.end();
     }
 
-    /// The Held test of explosive set k at time t (class description): the touching pairs from the
-    /// neighbour search, then v0, d, and the lighting if v0^2 d >= k.
-    void testHeld(ParticleStore<D>& store, std::size_t k, double t) {
-        const auto& set = store.sets()[k];
-        auto& lighting = store.scalar("lightingTime");
-        // a set is lit as a whole (by its detonators at the start, or by an impact)
-        if (set.end == set.begin || lighting[set.begin] < never) return;
+    /// One Held evaluation of a strike on target particles: the contact point (the touched
+    /// targets' mean position), v0, d, v0^2 d, and the touched targets' mean sound speed.
+    struct Strike {
+        Vector contact = Vector::Zero();
+        Real v0 = 0, d = 0, criterion = 0, soundSpeed = 0;
+        bool initiated = false;
+    };
+
+    /// The Held test of the projectiles against the particles of the target sets (class
+    /// description): the touching pairs from the neighbour search, then v0 and d; logged in
+    /// held.dat. Nothing when no projectile touches a target.
+    std::optional<Strike> strike(ParticleStore<D>& store, const std::vector<std::size_t>& targetSets, double t) {
         const auto& x = store.vector("x");
         const auto& v = store.vector("v");
         const auto& h = store.scalar("h");
         const auto& m = store.scalar("m");
         const auto& rho = store.scalar("rho");
-        // the projectile particles within reach of the explosive's bounding box
-        Vector lo = x[set.begin], hi = x[set.begin];
+        const Real* cs = store.has("cs") ? store.scalar("cs").data() : nullptr;  // (a unit test's store may lack it)
+        std::vector<Index> targets;
+        for (std::size_t k : targetSets)
+            for (Index i = store.sets()[k].begin; i < store.sets()[k].end; ++i) targets.push_back(i);
+        if (targets.empty()) return std::nullopt;
+        // the projectile particles within reach of the targets' bounding box
+        Vector lo = x[targets[0]], hi = x[targets[0]];
         Real hMax = 0;
-        for (Index i = set.begin; i < set.end; ++i) {
-            lo = lo.cwiseMin(x[i]);
-            hi = hi.cwiseMax(x[i]);
-            hMax = std::max(hMax, h[i]);
-        }
+        for (Index i : targets) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]), hMax = std::max(hMax, h[i]);
         std::vector<Index> candidates;
         for (const auto& s : store.sets())
             if (projectile(s.name))
@@ -419,59 +449,72 @@ private:
                     if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all())
                         candidates.push_back(j);
                 }
-        if (candidates.empty()) return;
-        // the neighbour search of the candidates (first) among them and the explosive's particles:
-        // it lists every pair closer than contactRange max(h_i, h_j), of which the touching ones
-        // are those closer than contactRange (h_i + h_j) / 2
+        if (candidates.empty()) return std::nullopt;
+        // the neighbour search of the candidates (first) among them and the targets: it lists
+        // every pair closer than contactRange max(h_i, h_j), of which the touching ones are those
+        // closer than contactRange (h_i + h_j) / 2
         const Index nCandidates = static_cast<Index>(candidates.size());
         contactX_.clear();
         contactH_.clear();
         for (Index j : candidates) contactX_.push_back(x[j]), contactH_.push_back(h[j]);
-        for (Index i = set.begin; i < set.end; ++i) contactX_.push_back(x[i]), contactH_.push_back(h[i]);
+        for (Index i : targets) contactX_.push_back(x[i]), contactH_.push_back(h[i]);
         contacts_.build(contactX_, contactH_, contactRange_, nCandidates);
         std::vector<Index> touching;
-        std::vector<char> touched(set.end - set.begin, 0);
+        std::vector<char> touched(targets.size(), 0);
         for (Index c = 0; c < nCandidates; ++c) {
             const Index j = candidates[c];
             bool touches = false;
             for (Index n = contacts_.offsets()[c]; n < contacts_.offsets()[c + 1]; ++n) {
                 const Index other = contacts_.neighbours()[n];
                 if (other < nCandidates) continue;  // another projectile particle
-                const Index i = set.begin + (other - nCandidates);
+                const Index i = targets[other - nCandidates];
                 if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
                     touches = true;
-                    touched[i - set.begin] = 1;
+                    touched[other - nCandidates] = 1;
                 }
             }
             if (touches) touching.push_back(j);
         }
-        if (touching.empty()) return;
-        // the contact point and the target's velocity: the touched explosive particles' means
-        Vector vJet = Vector::Zero(), vTarget = Vector::Zero(), contact = Vector::Zero();
+        if (touching.empty()) return std::nullopt;
+        // the contact point and the target's velocity and sound speed: the touched targets' means
+        Strike result;
+        Vector vJet = Vector::Zero(), vTarget = Vector::Zero();
         Real mJet = 0, mTarget = 0;
         for (Index j : touching) vJet += m[j] * v[j], mJet += m[j];
-        for (Index i = set.begin; i < set.end; ++i)
-            if (touched[i - set.begin]) vTarget += m[i] * v[i], contact += m[i] * x[i], mTarget += m[i];
+        for (std::size_t n = 0; n < targets.size(); ++n)
+            if (touched[n]) {
+                const Index i = targets[n];
+                vTarget += m[i] * v[i], result.contact += m[i] * x[i], result.soundSpeed += cs ? m[i] * cs[i] : 0;
+                mTarget += m[i];
+            }
         vTarget /= mTarget;
-        contact /= mTarget;
+        result.contact /= mTarget;
+        result.soundSpeed /= mTarget;
         const Vector approach = vJet / mJet - vTarget;
-        if (!(approach.norm() > 0)) return;
+        if (!(approach.norm() > 0)) return std::nullopt;
         const Vector along = approach.normalized();
         // the section: the projectile particles within sampleDepth h behind the foremost touching one
         Real front = -great;
         for (Index j : touching) front = std::max(front, x[j].dot(along));
+        // that still move along the approach: the head that has spread on the target (lateral
+        // speed above lateralLimit of the axial) is the impact's, not the jet's
         std::vector<Index> section;
         for (const auto& s : store.sets())
             if (projectile(s.name))
                 for (Index j = s.begin; j < s.end; ++j) {
                     const Real behind = front - x[j].dot(along);
-                    if (behind >= -0.5 * h[j] && behind <= sampleDepth_ * h[j]) section.push_back(j);
+                    const Vector relative = v[j] - vTarget;
+                    const Real axial = relative.dot(along);
+                    if (behind >= -0.5 * h[j] && behind <= sampleDepth_ * h[j] && axial > 0 &&
+                        (relative - axial * along).norm() <= lateralLimit_ * axial)
+                        section.push_back(j);
                 }
+        if (section.empty()) return std::nullopt;
         // v0: the fastest approach in the section (the incoming jet, not its tip slowed by the
         // impact); d: the section's width across v0 plus one particle spacing
-        Real v0 = 0, spacing = 0, across = 0;
+        Real spacing = 0, across = 0;
         Vector centre = Vector::Zero();
-        for (Index j : section) v0 = std::max(v0, (v[j] - vTarget).dot(along)), centre += x[j];
+        for (Index j : section) result.v0 = std::max(result.v0, (v[j] - vTarget).dot(along)), centre += x[j];
         centre /= static_cast<Real>(section.size());
         for (Index j : section) {
             const Vector lateral = (x[j] - centre) - (x[j] - centre).dot(along) * along;
@@ -481,30 +524,78 @@ private:
             spacing += std::pow(area / rho[j], 1.0 / D);
         }
         spacing /= static_cast<Real>(section.size());
-        Real d = across + spacing;  // r-z: twice the largest radius; 3D: twice the largest distance from the axis
+        result.d = across + spacing;  // r-z: twice the largest radius; 3D: twice the largest distance from the axis
         if constexpr (D == 2) {
             if (!axisymmetric_) {  // planar: the width across v0
                 Real low = great, high = -great;
                 const Vector normal(-along[1], along[0]);
                 for (Index j : section) low = std::min(low, x[j].dot(normal)), high = std::max(high, x[j].dot(normal));
-                d = high - low + spacing;
+                result.d = high - low + spacing;
             }
         }
-        const Real criterion = v0 * v0 * d;
-        const bool initiated = criterion >= heldK_;
-        writeHeld(t, contact, v0, d, criterion, initiated);
-        if (!initiated) return;
-        std::cout << "programmedBurn: Held initiation of set '" << set.name << "' at t = " << t << " s, x = ("
-                  << contact.transpose() << ") m: v0 = " << v0 << " m/s, d = " << d << " m, v0^2 d = " << criterion
-                  << " m^3/s^2 >= k = " << heldK_ << std::endl;
+        result.criterion = result.v0 * result.v0 * result.d;
+        result.initiated = result.criterion >= heldK_;
+        writeHeld(t, result.contact, result.v0, result.d, result.criterion, result.initiated);
+        return result;
+    }
+
+    /// The Held test of a bare explosive set k at time t: struck directly, it is lit at the contact.
+    void testHeld(ParticleStore<D>& store, std::size_t k, double t) {
+        const auto& set = store.sets()[k];
+        // a set is lit as a whole (by its detonators at the start, or by an impact)
+        if (set.end == set.begin || store.scalar("lightingTime")[set.begin] < never) return;
+        const auto hit = strike(store, {k}, t);
+        if (!hit || !hit->initiated) return;
+        reportInitiation(set.name, t, *hit, hit->contact, t);
+        lightFrom(store, k, hit->contact, t);
+    }
+
+    /// The Held test of the cover sets at time t: a strike that meets the criterion lights the
+    /// unlit explosive set nearest the contact, at its particle nearest the contact, when the
+    /// strike's shock has crossed the cover at the cover's sound speed.
+    void testHeldCovered(ParticleStore<D>& store, double t) {
+        const auto& lighting = store.scalar("lightingTime");
+        const auto& x = store.vector("x");
+        bool unlit = false;
+        for (const auto& s : store.sets()) unlit |= burns(s.name) && s.end > s.begin && lighting[s.begin] >= never;
+        if (!unlit) return;
+        const auto hit = strike(store, coverSets_, t);
+        if (!hit || !hit->initiated) return;
+        std::size_t nearestSet = 0;
+        Index nearest = -1;
+        Real distance = great;
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const auto& s = store.sets()[k];
+            if (!burns(s.name) || s.end == s.begin || lighting[s.begin] < never) continue;
+            for (Index i = s.begin; i < s.end; ++i)
+                if ((x[i] - hit->contact).norm() < distance) distance = (x[i] - hit->contact).norm(), nearest = i, nearestSet = k;
+        }
+        const Real when = t + (hit->soundSpeed > 0 ? distance / hit->soundSpeed : 0);
+        reportInitiation(store.sets()[nearestSet].name, t, *hit, x[nearest], when);
+        lightFrom(store, nearestSet, x[nearest], when);
+    }
+
+    void reportInitiation(const std::string& set, double t, const Strike& hit, const Vector& point, double when) const {
+        std::cout << "programmedBurn: Held initiation of set '" << set << "' at t = " << t << " s, contact x = ("
+                  << hit.contact.transpose() << ") m: v0 = " << hit.v0 << " m/s, d = " << hit.d
+                  << " m, v0^2 d = " << hit.criterion << " m^3/s^2 >= k = " << heldK_;
+        if (when != t) std::cout << "; lit at x = (" << point.transpose() << ") m, t = " << when << " s";
+        std::cout << std::endl;
+    }
+
+    /// Light explosive set k (and, around inserts, the explosive it touches) from `point` at `when`.
+    void lightFrom(ParticleStore<D>& store, std::size_t k, const Vector& point, double when) {
         if (aroundInserts_) {
             lightAroundInserts(store, [&](const Vector& at, Real velocity) {
-                const Real distance = (at - contact).norm();
-                return Arrival{t + distance / velocity, t, distance};
+                const Real distance = (at - point).norm();
+                return Arrival{when + distance / velocity, when, distance};
             }, true);
         } else {
+            const auto& set = store.sets()[k];
+            const auto& x = store.vector("x");
+            auto& lighting = store.scalar("lightingTime");
             for (Index i = set.begin; i < set.end; ++i)
-                lighting[i] = std::min(lighting[i], t + (x[i] - contact).norm() / velocity_[k]);
+                lighting[i] = std::min(lighting[i], when + (x[i] - point).norm() / velocity_[k]);
         }
     }
 
@@ -537,7 +628,11 @@ private:
     Real heldK_ = 0;
     Real contactRange_ = 2;  ///< touching: closer than contactRange (h_i + h_j)/2 (the cubic spline's reach)
     Real sampleDepth_ = 4;   ///< the section behind the front that gives v0 and d, in h
+    Real lateralLimit_ = 0.1;  ///< the section's particles move across the approach at most this fraction of along it
     SourceLocation projectilesWhere_;
+    std::vector<std::string> covers_;   ///< Held initiation: the plates covering the explosive (none: bare)
+    std::vector<std::size_t> coverSets_;
+    SourceLocation coversWhere_;
     bool axisymmetric_ = false;
     std::filesystem::path logDirectory_;
     std::unique_ptr<std::ofstream> heldLog_;

@@ -309,4 +309,7 @@ TEST(ProgrammedBurn, heldInputErrors) {
     EXPECT_NE(message("sets (charge); initiation { type lee; projectiles (liner); k 35; }").find("held"),
               std::string::npos);
     EXPECT_EQ(message("sets (charge); initiation { type held; projectiles (liner); k 35 [mm^3/us^2]; }"), "");
+    EXPECT_NE(message("sets (charge); initiation { type held; projectiles (liner); covers (plate); k 35 [mm^3/us^2]; }")
+                  .find("cover set 'plate' does not exist"),
+              std::string::npos);
 }
