@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 namespace era {
 
@@ -31,7 +32,7 @@ DomainBox<D>::DomainBox(const Dictionary& sphProperties) {
 }
 
 template <int D>
-Index DomainBox<D>::apply(ParticleStore<D>& store, std::ostream& log, const std::string& timeName, long long step) {
+Index DomainBox<D>::apply(ParticleStore<D>& store) {
     if (!active_) return 0;
     const auto& x = store.vector("x");
     std::vector<char> outside(store.size(), 0);
@@ -46,8 +47,6 @@ Index DomainBox<D>::apply(ParticleStore<D>& store, std::ostream& log, const std:
     const auto& m = store.scalar("m");
     const auto& v = store.vector("v");
     const Real* e = store.has("e") ? store.scalar("e").data() : nullptr;
-    log << "Domain box: removed " << count << " particle" << (count == 1 ? "" : "s") << " at time " << timeName
-        << " (step " << step << "):";
     for (const auto& s : store.sets()) {
         Index inSet = 0;
         for (Index i = s.begin; i < s.end; ++i) {
@@ -58,14 +57,23 @@ Index DomainBox<D>::apply(ParticleStore<D>& store, std::ostream& log, const std:
             ledger[D + 1] += 0.5 * m[i] * v[i].squaredNorm();
             if (e) ledger[D + 2] += m[i] * e[i];
         }
-        if (inSet > 0) {
-            removedBySet_[s.name] += inSet;
-            log << " " << s.name << " " << inSet << " (" << removedBySet_[s.name] << " so far)";
-        }
+        if (inSet > 0) removedBySet_[s.name] += inSet, pending_[s.name] += inSet;
     }
-    log << "\n";
     store.remove(outside);
     return count;
+}
+
+template <int D>
+std::string DomainBox<D>::report(const std::string& timeName, long long step) {
+    if (pending_.empty()) return {};
+    long long count = 0;
+    for (const auto& entry : pending_) count += entry.second;
+    std::ostringstream os;
+    os << "Domain box: removed " << count << " particle" << (count == 1 ? "" : "s") << " by time " << timeName
+       << " (step " << step << "):";
+    for (const auto& [name, n] : pending_) os << " " << name << " " << n << " (" << removedBySet_[name] << " so far)";
+    pending_.clear();
+    return os.str();
 }
 
 template <int D>

@@ -4,7 +4,8 @@
 ///   The box a run's particles live in (`domain` in constant/sphProperties). At the start of each
 ///   step, particles whose position has left the box are removed from the run: a jet that leaves
 ///   through the far side of a target, fragments flying off, that the case no longer needs to
-///   compute. Every removal is logged (time, step, the count of each set) and the totals the
+///   compute. The removals are logged at the solver's log lines (the count of each set since the
+///   last one, and so far) and the totals the
 ///   removed particles take away (mass, momentum, kinetic and internal energy) are kept in the
 ///   store's ledger (ParticleStore::removedTotals), so that the conservation function object's
 ///   totals still include them. The ledger and the counts are written with each time directory
@@ -36,8 +37,12 @@ public:
 
     bool active() const { return active_; }
 
-    /// Remove the particles outside the box; log the removal (when any) to `log`. Returns how many.
-    Index apply(ParticleStore<D>& store, std::ostream& log, const std::string& timeName, long long step);
+    /// Remove the particles outside the box. Returns how many.
+    Index apply(ParticleStore<D>& store);
+
+    /// The removals since the last report, as a log line (empty when none), counted by set:
+    /// "Domain box: removed 12 particles since time 1e-05 (step 42): liner 2 (7 so far) ...".
+    std::string report(const std::string& timeName, long long step);
 
     /// The ledger in timeDir/uniform/removedParticles (nothing when no particle was removed).
     void write(const std::filesystem::path& timeDir, const ParticleStore<D>& store, int precision) const;
@@ -51,6 +56,9 @@ private:
     bool active_ = false;
     Vector min_ = Vector::Zero(), max_ = Vector::Zero();
     std::map<std::string, long long> removedBySet_;
+    std::map<std::string, long long> pending_;  ///< removed since the last report
+    std::string pendingSince_;                  ///< the time of the first removal since then
+    long long pendingStep_ = 0;
 };
 
 }  // namespace era

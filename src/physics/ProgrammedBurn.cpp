@@ -194,8 +194,12 @@ public:
         }
         auto& lighting = store.scalar("lightingTime");
         const auto& fraction = store.scalar("burnFraction");
-        const bool read = std::any_of(lighting.begin(), lighting.end(), [](Real t) { return t != 0; }) ||
-                          std::any_of(fraction.begin(), fraction.end(), [](Real f) { return f != 0; });
+        // read from the start directory when any of this package's particles has a value there
+        // (another programmedBurn package may have set its own sets' already)
+        bool read = false;
+        for (const auto& s : store.sets())
+            if (burns(s.name))
+                for (Index i = s.begin; i < s.end; ++i) read = read || lighting[i] != 0 || fraction[i] != 0;
         const auto& x = store.vector("x");
         const auto& e = store.scalar("e");
         for (std::size_t k = 0; k < store.sets().size(); ++k) {

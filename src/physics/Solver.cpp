@@ -307,7 +307,8 @@ void Solver<D>::report() {
 template <int D>
 int Solver<D>::run() {
     installStopHandlers();
-    if (domain_.apply(store_, log_, time_.name(), time_.index()) > 0) stateComplete_ = false;
+    if (domain_.apply(store_) > 0) stateComplete_ = false;
+    if (const std::string removed = domain_.report(time_.name(), time_.index()); !removed.empty()) log_ << removed << "\n";
     // The state at the start must be complete (pressure, sound speed, rates) before the first
     // time-step vote and the first function-object sample.
     if (!stateComplete_) {
@@ -345,7 +346,7 @@ int Solver<D>::run() {
         if (printing) log_ << "Time = " << time_.name() << "\n\n";
 
         // a removal changes the neighbours of the particles left: their rates are evaluated again
-        if (domain_.apply(store_, log_, time_.name(), time_.index()) > 0) ratesCurrent_ = false;
+        if (domain_.apply(store_) > 0) ratesCurrent_ = false;
         for (auto& p : packages_) p->beginStep(store_, time_.index());
         const auto start = std::chrono::steady_clock::now();
         integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);
@@ -357,6 +358,8 @@ int Solver<D>::run() {
         if (time_.writeTime()) write();
         functions_.step(store_, SampleTime{time_.value(), time_.index(), time_.writeTime()});
         if (printing) {
+            if (const std::string removed = domain_.report(time_.name(), time_.index()); !removed.empty())
+                log_ << removed << "\n";
             report();
             log_.flush();  // a redirected log is block-buffered: keep it current, and whole on a crash
         }

@@ -44,18 +44,18 @@ TEST(DomainBox, removesTheParticlesOutsideAndKeepsTheirTotals) {
     const std::vector<Real> before = Conservation<2>::totals(store);
     DomainBox<2> domain(box);
     ASSERT_TRUE(domain.active());
-    std::ostringstream log;
     // x = 0, 0.1, 0.2 (jet) and 1.5 .. 1.9 (plate) are outside
-    EXPECT_EQ(domain.apply(store, log, "1e-05", 42), 8);
+    EXPECT_EQ(domain.apply(store), 8);
     EXPECT_EQ(store.size(), 12);
     EXPECT_EQ(store.sets()[0].size(), 7);
     EXPECT_EQ(store.sets()[1].size(), 5);
-    EXPECT_EQ(log.str(), "Domain box: removed 8 particles at time 1e-05 (step 42): jet 3 (3 so far) plate 5 (5 so far)\n");
+    EXPECT_EQ(domain.report("1e-05", 42), "Domain box: removed 8 particles by time 1e-05 (step 42): jet 3 (3 so far) plate 5 (5 so far)");
+    EXPECT_EQ(domain.report("2e-05", 43), "") << "reported once";
     for (Index i = 0; i < store.size(); ++i) EXPECT_TRUE(store.vector("x")[i][0] > 0.25 && store.vector("x")[i][0] < 1.45);
     const std::vector<Real> after = Conservation<2>::totals(store);
     ASSERT_EQ(after.size(), before.size());
     for (std::size_t k = 0; k < before.size(); ++k) EXPECT_NEAR(after[k], before[k], 1e-12 * std::abs(before[k])) << k;
-    EXPECT_EQ(domain.apply(store, log, "2e-05", 43), 0) << "nothing more to remove";
+    EXPECT_EQ(domain.apply(store), 0) << "nothing more to remove";
 
     // the ledger and the counts survive a write and a read exactly
     const auto dir = std::filesystem::temp_directory_path() / "eraDomainBoxTest";
@@ -73,18 +73,16 @@ TEST(DomainBox, leavesNonFinitePositionsToTheStateCheck) {
     ParticleStore<2> store = lineOfParticles();
     store.vector("x")[0][1] = std::numeric_limits<Real>::quiet_NaN();  // outside at x = 0, but NaN in y
     DomainBox<2> domain(box);
-    std::ostringstream log;
-    EXPECT_EQ(domain.apply(store, log, "0", 0), 7);
+    EXPECT_EQ(domain.apply(store), 7);
     EXPECT_EQ(store.size(), 13);
 }
 
 TEST(DomainBox, withoutTheEntryNothingIsRemoved) {
     ParticleStore<2> store = lineOfParticles();
     DomainBox<2> domain(Dictionary::readString("packages {}", "sphProperties"));
-    std::ostringstream log;
     EXPECT_FALSE(domain.active());
-    EXPECT_EQ(domain.apply(store, log, "0", 0), 0);
-    EXPECT_TRUE(log.str().empty());
+    EXPECT_EQ(domain.apply(store), 0);
+    EXPECT_EQ(domain.report("0", 0), "");
 }
 
 TEST(DomainBox, badBoxesNameTheEntry) {
