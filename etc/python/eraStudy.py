@@ -1,0 +1,60 @@
+"""The ERA paper's parameter studies (tutorials/era/plateThicknessStudy, obliquityStudy): per run
+of era/jetERA, the jet tip's velocity before the strike and its residual velocity, the Held
+initiation, the plates' terminal velocities and histories against the asymmetric Gurney
+sandwich; a table (study.dat) and the figures (PNG, made headless with matplotlib's Agg)."""
+import os
+
+import numpy as np
+
+from eraGurney import asymmetric
+from eraValidation import read_columns
+
+RHO_STEEL, RHO_E, H2, H3, SQRT2E = 7830.0, 1717.0, 4e-3, 2e-3, 2700.0
+
+
+def table(case, *path):
+    header, rows = read_columns(os.path.join(case, "postProcessing", *path))
+    return {name: rows[:, k] for k, name in enumerate(header)}
+
+
+def summary(case, h1, attack_angle):
+    """The numbers of one run (a dict): h1 (m), attack angle, Held time and v0^2 d, the tip's
+    velocity before the strike and after the sandwich, the plates' final velocities (the upper
+    one's along its outward normal, back toward the charge), the 1D Gurney velocities."""
+    held = np.atleast_2d(np.loadtxt(os.path.join(case, "postProcessing", "sandwichBurn", "0", "held.dat")))
+    fired = held[held[:, 8] == 1]
+    tip = table(case, "jet", "0", "jetTip.dat")
+    upper, lower = table(case, "upperPlate", "0", "setAverage.dat"), table(case, "lowerPlate", "0", "setAverage.dat")
+    t = tip["Time"]
+    tf = fired[0, 0] if len(fired) else np.inf
+    ok = np.isfinite(tip["velocity"])
+    before = ok & (t < tf) & (t >= tf - 5e-6)
+    after = ok & (t >= t[-1] - 5e-6)
+    phi = np.radians(90 - attack_angle)
+    normal = np.array([np.sin(phi), -np.cos(phi)])  # the upper plate's outer normal (toward the charge)
+    gUp, gLow = (SQRT2E * g for g in asymmetric(RHO_STEEL * h1 / (RHO_E * H2), RHO_STEEL * H3 / (RHO_E * H2)))
+    return {"h1": h1, "angle": attack_angle, "heldTime": tf, "criterion": fired[0, 6] if len(fired) else np.nan,
+            "tipBefore": np.mean(tip["velocity"][before]) if before.any() else np.nan,
+            "residual": np.mean(tip["velocity"][after]) if after.any() else np.nan,
+            "upper": upper["v_x"][-1] * normal[0] + upper["v_y"][-1] * normal[1],
+            "lower": -(lower["v_x"][-1] * normal[0] + lower["v_y"][-1] * normal[1]),
+            "gurneyUpper": gUp, "gurneyLower": gLow,
+            "upperHistory": (upper["Time"], upper["v_x"] * normal[0] + upper["v_y"] * normal[1])}
+
+
+def write_table(path, rows):
+    with open(path, "w") as f:
+        f.write("# ERA study: h1 (mm), attack angle (deg), Held time (us), v0^2 d (mm^3/us^2), jet tip before the\n"
+                "# strike and residual (m/s), upper and lower plates' final velocities and the 1D Gurney ones (m/s)\n"
+                "# h1\tangle\theldTime\tcriterion\ttipBefore\tresidual\tupper\tgurneyUpper\tlower\tgurneyLower\n")
+        for r in rows:
+            f.write(f"{1e3 * r['h1']:g}\t{r['angle']:g}\t{1e6 * r['heldTime']:.3f}\t{r['criterion'] / 1e3:.1f}\t"
+                    f"{r['tipBefore']:.0f}\t{r['residual']:.0f}\t{r['upper']:.0f}\t{r['gurneyUpper']:.0f}\t"
+                    f"{r['lower']:.0f}\t{r['gurneyLower']:.0f}\n")
+
+
+def pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
