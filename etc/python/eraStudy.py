@@ -58,3 +58,42 @@ def pyplot():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
+
+
+def snapshots(case, times, png, title=None):
+    """The particles of every set at the output times nearest `times` (s), coloured by |v|, side
+    by side in one PNG (the paper's Figs. 2, 3 and 6: the jet, the plates, the products)."""
+    from eraValidation import frames, read_vtp
+    plt = pyplot()
+    sets = sorted(d for d in os.listdir(os.path.join(case, "VTK")) if os.path.isdir(os.path.join(case, "VTK", d)))
+    fig, axes = plt.subplots(1, len(times), figsize=(3.2 * len(times), 4.6), squeeze=False)
+    vmax = 0
+    panels = []
+    for ax, wanted in zip(axes[0], times):
+        parts = []
+        for name in sets:
+            files = frames(case, name)
+            stamps = [read_vtp(f, [])["t"] for f in files]
+            pick = files[min(range(len(files)), key=lambda k: abs(stamps[k] - wanted))]
+            d = read_vtp(pick, ["v"])
+            speed = np.linalg.norm(d["v"], axis=1)
+            vmax = max(vmax, speed.max() if len(speed) else 0)
+            parts.append((name, d["x"], speed, d["t"]))
+        panels.append((ax, parts))
+    for ax, parts in panels:
+        for name, x, speed, t in parts:
+            size = 0.3 if "xplosive" in name else 1.2
+            sc = ax.scatter(1e3 * x[:, 0], 1e3 * x[:, 1], s=size, c=speed, cmap="turbo", vmin=0, vmax=vmax,
+                            linewidths=0)
+        ax.set_title(f"t = {1e6 * parts[0][3]:.0f} us", fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlim(-70, 70)
+        ax.set_ylim(-20, 200)
+        ax.tick_params(labelsize=7)
+        ax.set_xlabel("x (mm)", fontsize=8)
+    axes[0][0].set_ylabel("y (mm)", fontsize=8)
+    fig.colorbar(sc, ax=axes[0].tolist(), shrink=0.8, label="|v| (m/s)")
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
