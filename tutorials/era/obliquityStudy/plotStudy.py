@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The obliquity study's table and figures from its runs (runs/angle_<a>): the upper plate's
 velocity histories for attack angles 90 .. 45 degrees (the paper's Fig. 7; along the plate's
-outward normal, back toward the charge) and the residual jet-tip velocity against the angle.
+outward normal, back toward the charge), the residual jet-tip velocity against the angle, and
+the jet's shape at 90 and 70 degrees (Fig. 6).
 
     plotStudy.py RUNS
 """
@@ -10,7 +11,7 @@ import os
 import re
 import sys
 
-from eraStudy import pyplot, summary, write_table
+from eraStudy import pyplot, snapshots, summary, write_table
 
 runs = sys.argv[1]
 rows = []
@@ -42,4 +43,9 @@ ax.set_ylabel("jet tip velocity (m/s)")
 ax.legend()
 fig.tight_layout()
 fig.savefig("residualVelocity.png", dpi=120)
-print("wrote study.dat, upperPlate.png, residualVelocity.png")
+# the paper's Fig. 6: the jet's shape and velocity at normal and 70 degree attack
+for angle in (90, 70):
+    case = os.path.join(runs, f"angle_{angle}")
+    if os.path.isdir(case):
+        snapshots(case, [35e-6, 45e-6], f"jetShape_{angle}.png", f"attack angle {angle} degrees: |v|")
+print("wrote study.dat, upperPlate.png, residualVelocity.png, jetShape_90.png, jetShape_70.png")
