@@ -18,6 +18,19 @@ SetAverage<D>::SetAverage(const std::string& name, const Dictionary& dict, const
     fieldsWhere_ = dict.where("fields");
     if (fieldNames_.empty())
         throw Error(str() << "setAverage '" << name << "': the fields list is empty", fieldsWhere_);
+    if (dict.found("region")) {
+        if (!dict.isDict("region"))
+            throw Error(str() << "setAverage '" << name << "': 'region' must be a box { min (..); max (..); }",
+                        dict.where("region"));
+        const Dictionary& box = dict.subDict("region");
+        BoundingBox3 region{box.getVector("min", Dimensions::length()), box.getVector("max", Dimensions::length())};
+        for (int d = 0; d < D; ++d)
+            if (!(region.min[d] < region.max[d]))
+                throw Error(str() << "setAverage '" << name << "': the region needs min < max in each of the " << D
+                                  << " components",
+                            box.where("max"));
+        region_ = region;
+    }
 }
 
 template <int D>
@@ -38,8 +51,15 @@ void SetAverage<D>::prepare(const ParticleStore<D>& store) {
 
 template <int D>
 std::vector<Real> SetAverage<D>::average(const ParticleStore<D>& store, const ParticleSet& set,
-                                         const std::vector<std::string>& fields) {
+                                         const std::vector<std::string>& fields, const BoundingBox3* region) {
     const std::vector<Real>& m = store.scalar("m");
+    const auto* x = region ? &store.vector("x") : nullptr;
+    auto inside = [&](Index i) {
+        if (!region) return true;
+        for (int d = 0; d < D; ++d)
+            if ((*x)[i][d] < region->min[d] || (*x)[i][d] > region->max[d]) return false;
+        return true;
+    };
     std::vector<const std::vector<Real>*> scalars;
     std::vector<const std::vector<typename Dim<D>::Vector>*> vectors;
     std::vector<int> kind;  // 0 scalar, 1 vector, in field order
@@ -55,7 +75,8 @@ std::vector<Real> SetAverage<D>::average(const ParticleStore<D>& store, const Pa
     const std::size_t nc = scalars.size() + D * vectors.size();  // weighted-sum columns
     const std::size_t stride = nc + 1;                            // + sum(m)
 
-    const std::vector<Real> total = blockSums(set.begin, set.end, stride, [&](Index i, Real* s) {
+    const std::vector<Real> total = blockSums(set.begin, set.end, stride + 1, [&](Index i, Real* s) {
+        if (!inside(i)) return;
         const auto k = static_cast<std::size_t>(i);
         const Real mi = m[k];
         std::size_t c = 0;
@@ -63,8 +84,9 @@ std::vector<Real> SetAverage<D>::average(const ParticleStore<D>& store, const Pa
         for (auto* f : vectors)
             for (int d = 0; d < D; ++d) s[c++] += mi * (*f)[k][d];
         s[nc] += mi;
+        s[nc + 1] += 1;
     });
-    const Index n = set.size();
+    const Real n = total[nc + 1];  // the particles averaged over
 
     const Real mass = total[nc];
     const Real inv = mass != 0 ? 1 / mass : std::numeric_limits<Real>::quiet_NaN();
@@ -80,7 +102,7 @@ std::vector<Real> SetAverage<D>::average(const ParticleStore<D>& store, const Pa
         }
     }
     out.push_back(mass);
-    out.push_back(static_cast<Real>(n));
+    out.push_back(n);
     return out;
 }
 
@@ -105,7 +127,7 @@ void SetAverage<D>::execute(const ParticleStore<D>& store, double time) {
     }
 
     const ParticleSet& set = store.set(setName_);
-    const std::vector<Real> values = average(store, set, fieldNames_);
+    const std::vector<Real> values = average(store, set, fieldNames_, region_ ? &*region_ : nullptr);
     std::string row = formatNumber(time, p);
     std::size_t c = 0;
     for (std::size_t k = 0; k < fieldNames_.size(); ++k) {
@@ -115,7 +137,7 @@ void SetAverage<D>::execute(const ParticleStore<D>& store, double time) {
             row += '\t' + formatNumber(values[c++], p);
         }
     }
-    row += '\t' + formatNumber(values[c], p) + '\t' + std::to_string(set.size());
+    row += '\t' + formatNumber(values[c], p) + '\t' + std::to_string(static_cast<long long>(values[c + 1]));
     *file_ << row << '\n' << std::flush;
     if (!*file_)
         throw Error(str() << "setAverage '" << this->name() << "': writing "

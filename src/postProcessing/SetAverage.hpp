@@ -16,7 +16,9 @@
 ///   general format with writePrecision digits. An empty set (or one of zero mass) writes `nan`
 ///   averages. Rows are flushed as written. The sums are taken over fixed blocks of particles and
 ///   the blocks added in order, so the result does not depend on the number of OpenMP threads.
-///   Typical use: plate-velocity histories (Gurney, flyer plates).
+///   Typical use: plate-velocity histories (Gurney, flyer plates). An optional `region` box
+///   restricts each sample to the set's particles inside it then (the middle of a plate, away
+///   from its ends); `count` is then the number inside.
 ///
 /// Usage
 ///   plate
@@ -24,6 +26,7 @@
 ///       type            setAverage;
 ///       set             plate;
 ///       fields          (v rho);        // scalar or vector fields
+///       region          { min (-0.01 -1 0) [m]; max (0.01 1 0) [m]; }   // optional
 ///       writeControl    runTime;
 ///       writeInterval   1e-7;
 ///   }
@@ -32,10 +35,16 @@
 
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace era {
+
+/// An axis-aligned box (components beyond the case dimension ignored).
+struct BoundingBox3 {
+    Vector3 min = Vector3::Zero(), max = Vector3::Zero();
+};
 
 template <int D>
 class SetAverage : public FunctionObject<D> {
@@ -47,7 +56,7 @@ public:
     /// The averages of `fields` over `set` (vectors as D components each), then sum(m), then the
     /// count: the numbers of one output row after the time.
     static std::vector<Real> average(const ParticleStore<D>& store, const ParticleSet& set,
-                                     const std::vector<std::string>& fields);
+                                     const std::vector<std::string>& fields, const BoundingBox3* region = nullptr);
 
 protected:
     void prepare(const ParticleStore<D>& store) override;
@@ -60,6 +69,7 @@ private:
     std::vector<FieldType> fieldTypes_;
     SourceLocation fieldsWhere_;
     std::unique_ptr<std::ofstream> file_;
+    std::optional<BoundingBox3> region_;
 };
 
 }  // namespace era

@@ -140,3 +140,25 @@ TEST(SetAverage, UnknownOrTensorFieldAndMissingMassAreErrors) {
     auto fo = make("type setAverage; set plate; fields (v);", c.context());
     EXPECT_THROW(fo->step(noMass, SampleTime{0, 1, false}), Error);
 }
+
+TEST(SetAverage, RegionAveragesTheParticlesInsideTheBoxOnly) {
+    ParticleStore<2> store;
+    store.addVectorField("x", Dimensions::length());
+    store.addScalarField("m", Dimensions::mass());
+    store.addVectorField("v", Dimensions::velocity());
+    store.addSet("plate", "steel", 10);
+    for (Index i = 0; i < 10; ++i) {  // x = 0 .. 0.9, v_y = 100 i, m = 1 + i
+        store.vector("x")[i] = Eigen::Vector2d(0.1 * i, 0);
+        store.vector("v")[i] = Eigen::Vector2d(0, 100.0 * i);
+        store.scalar("m")[i] = 1 + i;
+    }
+    const BoundingBox3 region{Vector3(0.25, -1, 0), Vector3(0.55, 1, 0)};  // particles 3, 4, 5
+    const auto avg = SetAverage<2>::average(store, store.set("plate"), {"v"}, &region);
+    ASSERT_EQ(avg.size(), 4u);
+    EXPECT_NEAR(avg[1], (4 * 300.0 + 5 * 400.0 + 6 * 500.0) / 15, 1e-12);
+    EXPECT_DOUBLE_EQ(avg[2], 15);
+    EXPECT_DOUBLE_EQ(avg[3], 3);
+    const Dictionary bad = parse("p { type setAverage; set plate; fields (v); region { min (0 0 0); max (1 0 0); } }");
+    TempCase c;
+    EXPECT_THROW(FunctionObject<2>::New("p", bad.subDict("p"), c.context()), Error) << "min < max in y too";
+}

@@ -30,6 +30,7 @@ held = np.atleast_2d(np.loadtxt(os.path.join(case, "postProcessing", "sandwichBu
 fired = held[held[:, 8] == 1]
 tip = table("jet", "0", "jetTip.dat")
 upper, lower = table("upperPlate", "0", "setAverage.dat"), table("lowerPlate", "0", "setAverage.dat")
+centre = table("upperPlateCentre", "0", "setAverage.dat")
 _, last = conservation(case)
 t = tip["Time"]
 print(f"{len(held)} Held evaluation(s)", end="")
@@ -52,6 +53,9 @@ gUp, gLow = (SQRT2E * g for g in asymmetric(RHO_STEEL * h1 / (RHO_E * H2), RHO_S
 print(f"plates at t = {1e6 * t[-1]:.1f} us: upper {vUp:.0f} m/s back toward the charge (Gurney {gUp:.0f}: "
       f"{100 * (vUp / gUp - 1):+.1f} %), lower {vLow:.0f} m/s on (Gurney {gLow:.0f}: {100 * (vLow / gLow - 1):+.1f} %), "
       "reported")
+vCentre = -centre["v_y"]
+print(f"the upper plate's middle (|x| < 10 mm): {vCentre[-1]:.0f} m/s at the end, at most {vCentre.max():.0f} m/s "
+      f"({100 * (vCentre.max() / gUp - 1):+.1f} % from Gurney), reported")
 # measured (README.md), coarse, h1 = 2 mm: initiated at 28.95 us, v0 4431 m/s, d 5.78 mm; tip
 # 4315 m/s before, residual 2334 m/s (-46 %); plates 926 and 1187 m/s; dE/E0 +1.07e-4. Limits:
 # energy 1.2x; the ERA must slow the jet by at least 20 %, and push the plates apart.
