@@ -4,8 +4,6 @@
 #include "core/Error.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace era {
@@ -77,27 +75,22 @@ std::string DomainBox<D>::report(const std::string& timeName, long long step) {
 }
 
 template <int D>
-void DomainBox<D>::write(const fs::path& timeDir, const ParticleStore<D>& store, int precision) const {
+void DomainBox<D>::write(const fs::path& timeDir, const ParticleStore<D>& store) const {
     if (removedBySet_.empty()) return;
     fs::create_directories(timeDir / "uniform");
     const fs::path file = timeDir / "uniform" / "removedParticles";
-    std::ofstream out(file);
-    char number[40];
-    auto full = [&](Real value) {
-        std::snprintf(number, sizeof number, "%.*g", std::max(precision, 17), value);
-        return std::string(number);
-    };
-    out << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n"
-        << "    location    \"uniform\";\n    object      removedParticles;\n}\n\n"
-        << "// particles removed at the domain box, by set, and the totals they took away\n"
-        << "// (mass, momentum, kinetic, internal: added to the conservation totals)\n"
-        << "sets\n{\n";
-    for (const auto& [name, count] : removedBySet_) out << "    " << name << " " << count << ";\n";
-    out << "}\ntotals (";
-    const auto& ledger = store.removedTotals();
-    for (std::size_t k = 0; k < ledger.size(); ++k) out << (k ? " " : "") << full(ledger[k]);
-    out << ");\n";
-    if (!out) throw Error(str() << "cannot write " << file.string());
+    Dictionary dict("uniform/removedParticles", file.string());
+    Dictionary& sets = dict.addDict("sets");
+    for (const auto& [name, count] : removedBySet_) sets.set(name, count);
+    // numbers in their shortest exact form: a restart reads the same totals back
+    std::vector<Token> totals{Token::makePunctuation('(')};
+    for (Real v : store.removedTotals()) totals.push_back(Token::makeNumber(v));
+    totals.push_back(Token::makePunctuation(')'));
+    dict.set("totals", totals);
+    FoamFileHeader header;
+    header.location = "uniform";
+    header.object = "removedParticles";
+    writeDictionaryFile(file, dict, header);
 }
 
 template <int D>

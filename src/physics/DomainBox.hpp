@@ -22,7 +22,6 @@
 
 #include <filesystem>
 #include <map>
-#include <ostream>
 #include <string>
 
 namespace era {
@@ -44,8 +43,10 @@ public:
     /// "Domain box: removed 12 particles since time 1e-05 (step 42): liner 2 (7 so far) ...".
     std::string report(const std::string& timeName, long long step);
 
-    /// The ledger in timeDir/uniform/removedParticles (nothing when no particle was removed).
-    void write(const std::filesystem::path& timeDir, const ParticleStore<D>& store, int precision) const;
+    /// The ledger in timeDir/uniform/removedParticles (nothing when no particle was removed): the
+    /// count removed from each set (`sets`) and the totals they took away (`totals`: mass, D
+    /// momentum components, kinetic, internal energy).
+    void write(const std::filesystem::path& timeDir, const ParticleStore<D>& store) const;
     /// The ledger of a start directory, into the store (none when the file is absent).
     void read(const std::filesystem::path& timeDir, ParticleStore<D>& store);
 

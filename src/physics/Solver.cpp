@@ -284,7 +284,7 @@ void Solver<D>::write() {
         options.location = name;
         writeParticleFields(dir.path(), store_, options, case_.startInfo.geometry);
         writeTimeState(dir.path(), time_.state());
-        domain_.write(dir.path(), store_, time_.writePrecision());
+        domain_.write(dir.path(), store_);
         dir.commit();
     }
     lastWrite_ = name;

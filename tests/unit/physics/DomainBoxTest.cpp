@@ -60,7 +60,7 @@ TEST(DomainBox, removesTheParticlesOutsideAndKeepsTheirTotals) {
     // the ledger and the counts survive a write and a read exactly
     const auto dir = std::filesystem::temp_directory_path() / "eraDomainBoxTest";
     std::filesystem::remove_all(dir);
-    domain.write(dir, store, 10);
+    domain.write(dir, store);
     ParticleStore<2> restarted = lineOfParticles();
     DomainBox<2> again(box);
     again.read(dir, restarted);
