@@ -196,6 +196,8 @@ public:
         const auto& fraction = store.scalar("burnFraction");
         // read from the start directory when any of this package's particles has a value there
         // (another programmedBurn package may have set its own sets' already)
+        // the lighting times along paths through the explosive replace the straight ones
+        const bool paths = aroundInserts_ && !detonators_.empty();
         bool read = false;
         for (const auto& s : store.sets())
             if (burns(s.name))
@@ -206,7 +208,7 @@ public:
             const auto& s = store.sets()[k];
             if (!burns(s.name)) continue;
             for (Index i = s.begin; i < s.end; ++i) {
-                if (!read) lighting[i] = straightArrival(x[i], velocity_[k]).time;
+                if (!read && !paths) lighting[i] = straightArrival(x[i], velocity_[k]).time;
                 if (fraction[i] == 0 && !(e[i] > 0))
                     throw Error(str() << "explosive set '" << s.name << "' has an unburnt particle with e = " << e[i]
                                       << " J/kg: its chemical energy is its initial internal energy; give the body "
@@ -214,7 +216,7 @@ public:
                                 where_);
             }
         }
-        if (!read && aroundInserts_ && !detonators_.empty())
+        if (!read && paths)
             lightAroundInserts(
                 store, [&](const Vector& x, Real velocity) { return straightArrival(x, velocity); }, false);
     }
@@ -396,8 +398,7 @@ private:
             if (!burns(s.name)) continue;
             for (Index i = s.begin; i < s.end; ++i) {
                 // the particle's spacing: its volume's side (r-z: of its areal mass m / (2 pi r))
-                const Real mass =
-                    axisymmetric_ ? m[i] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[i][0]), 0.25 * h[i])) : m[i];
+                const Real mass = planarMass(m[i], x[i], h[i]);
                 const Arrival a = arrival(x[i], velocity_[k]);
                 px.push_back(x[i]);
                 spacing.push_back(std::pow(mass / rho[i], 1.0 / D));
@@ -412,6 +413,12 @@ private:
             DetonationPaths<D>::lightingTimes(px, spacing, slowness, straight, start, source, options);
         for (std::size_t n = 0; n < index.size(); ++n)
             lighting[index[n]] = keepEarlier ? std::min(lighting[index[n]], times[n]) : times[n];
+    }
+
+    /// A particle's mass in the plane of the case: m, or in r-z its areal mass m / (2 pi r)
+    /// (r floored at h/4, as the hydrodynamics does near the axis); with rho, its spacing.
+    Real planarMass(Real m, const Vector& x, Real h) const {
+        return axisymmetric_ ? m / (2 * std::numbers::pi * std::max<Real>(std::abs(x[0]), 0.25 * h)) : m;
     }
 
     bool burns(const std::string& set) const { return std::find(sets_.begin(), sets_.end(), set) != sets_.end(); }
@@ -523,8 +530,7 @@ private:
         for (Index j : section) {
             const Vector lateral = (x[j] - centre) - (x[j] - centre).dot(along) * along;
             across = std::max(across, 2 * (axisymmetric_ ? std::abs(x[j][0]) : lateral.norm()));
-            const Real area =
-                axisymmetric_ ? m[j] / (2 * std::numbers::pi * std::max<Real>(std::abs(x[j][0]), 0.25 * h[j])) : m[j];
+            const Real area = planarMass(m[j], x[j], h[j]);
             spacing += std::pow(area / rho[j], 1.0 / D);
         }
         spacing /= static_cast<Real>(section.size());
