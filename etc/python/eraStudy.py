@@ -18,7 +18,8 @@ def table(case, *path):
 
 
 def summary(case, h1, attack_angle):
-    """The numbers of one run (a dict): h1 (m), attack angle, Held time and v0^2 d, the tip's
+    """The numbers of one run (a dict): h1 (m), attack angle, the Held evaluations' count and the
+    first initiating row of held.dat (t, x, y, z, v0, d, v0^2 d, k, 1; None), its time and v0^2 d, the tip's
     velocity before the strike and after the sandwich, the plates' final velocities (the upper
     one's along its outward normal, back toward the charge), the 1D Gurney velocities."""
     held = np.atleast_2d(np.loadtxt(os.path.join(case, "postProcessing", "sandwichBurn", "0", "held.dat")))
@@ -33,7 +34,8 @@ def summary(case, h1, attack_angle):
     phi = np.radians(90 - attack_angle)
     normal = np.array([np.sin(phi), -np.cos(phi)])  # the upper plate's outer normal (toward the charge)
     gUp, gLow = (SQRT2E * g for g in asymmetric(RHO_STEEL * h1 / (RHO_E * H2), RHO_STEEL * H3 / (RHO_E * H2)))
-    return {"h1": h1, "angle": attack_angle, "heldTime": tf, "criterion": fired[0, 6] if len(fired) else np.nan,
+    return {"h1": h1, "angle": attack_angle, "evaluations": len(held), "held": fired[0] if len(fired) else None,
+            "heldTime": tf, "criterion": fired[0, 6] if len(fired) else np.nan,
             "tipBefore": np.mean(tip["velocity"][before]) if before.any() else np.nan,
             "residual": np.mean(tip["velocity"][after]) if after.any() else np.nan,
             "upper": upper["v_x"][-1] * normal[0] + upper["v_y"][-1] * normal[1],
@@ -69,12 +71,13 @@ def snapshots(case, times, png, title=None):
     fig, axes = plt.subplots(1, len(times), figsize=(3.2 * len(times), 4.6), squeeze=False)
     vmax = 0
     panels = []
+    outputs = {name: frames(case, name) for name in sets}
+    stamps = {name: [read_vtp(f, [])["t"] for f in files] for name, files in outputs.items()}
     for ax, wanted in zip(axes[0], times):
         parts = []
         for name in sets:
-            files = frames(case, name)
-            stamps = [read_vtp(f, [])["t"] for f in files]
-            pick = files[min(range(len(files)), key=lambda k: abs(stamps[k] - wanted))]
+            files = outputs[name]
+            pick = files[min(range(len(files)), key=lambda k: abs(stamps[name][k] - wanted))]
             d = read_vtp(pick, ["v"])
             speed = np.linalg.norm(d["v"], axis=1)
             vmax = max(vmax, speed.max() if len(speed) else 0)
