@@ -1,1 +1,1 @@
-era_add_library(caseSetup DEPS era::particles era::core)
+era_add_library(caseSetup DEPS era::io era::particles era::core)

@@ -288,8 +288,8 @@ ParticleStore<D> generateParticles(const Dictionary& caseSetupDict, std::vector<
     if (caseSetupDict.found("hdx")) readPositive(caseSetupDict, "hdx", Dimensions::none(), "");
 
     const bool haveBodies = caseSetupDict.found("bodies"), haveGenerators = caseSetupDict.found("generators");
-    if (!haveBodies && !haveGenerators)
-        throw Error("The dictionary needs 'bodies' (or 'generators'): there is nothing to fill with particles",
+    if (!haveBodies && !haveGenerators && !caseSetupDict.found("remap"))
+        throw Error("The dictionary needs 'bodies' (or 'generators', or 'remap'): there is nothing to fill with particles",
                     caseSetupDict.where());
     const Dictionary* bodiesDict = haveBodies ? &caseSetupDict.subDict("bodies") : nullptr;
     const Dictionary* generatorsDict = haveGenerators ? &caseSetupDict.subDict("generators") : nullptr;

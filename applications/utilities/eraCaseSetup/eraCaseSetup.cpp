@@ -5,6 +5,7 @@
 
 #include "core/CommandLine.hpp"
 #include "core/Dictionary.hpp"
+#include "caseSetup/CaseRemap.hpp"
 #include "caseSetup/ParticleGenerator.hpp"
 #include "io/AtomicDirectory.hpp"
 #include "io/CaseLayout.hpp"
@@ -23,12 +24,22 @@ void setUp(const era::CaseLayout& layout, const era::Dictionary& setupDict, cons
     era::ParticleStore<D> store = era::generateParticles<D>(setupDict, &bodies);
     const std::string geometry = D == 2 ? setupDict.getWordOrDefault("geometry", {"planar", "axisymmetric"}, "planar")
                                         : std::string();
+    std::vector<era::RemapSummary> remapped;
+    if constexpr (D > 1) era::remapParticles<D>(setupDict, layout.root(), geometry == "axisymmetric", store, &remapped);
+    else if (setupDict.found("remap"))
+        throw era::Error("'remap' needs a 2D or 3D case", setupDict.where("remap"));
 
     std::cout << "Bodies:\n";
     for (const auto& b : bodies)
         std::cout << "    " << std::left << std::setw(16) << b.name << " " << std::setw(14) << b.material
                   << std::right << std::setw(10) << b.particles << " particles  dx " << b.dx << " m  mass " << b.mass
-                  << " kg" << (D < 3 ? (D == 2 ? " per m depth" : " per m^2") : "") << "\n";
+                  << " kg" << (D == 1 ? " per m^2" : D == 2 && geometry != "axisymmetric" ? " per m depth" : "") << "\n";
+    if (!remapped.empty()) std::cout << "Remapped:\n";
+    for (const auto& r : remapped)
+        std::cout << "    " << std::left << std::setw(16) << r.name << " " << std::setw(14) << r.material << std::right
+                  << std::setw(10) << r.particles << " particles  mass " << r.mass << " kg"
+                  << (D == 2 && geometry != "axisymmetric" ? " per m depth" : "") << ", from " << r.sourceParticles
+                  << " particles of " << r.source << " (mass " << r.sourceMass << " kg)\n";
     std::cout << "Total: " << store.size() << " particles, dimension " << D
               << (geometry.empty() ? "" : " (" + geometry + ")") << "\n";
 
