@@ -10,6 +10,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <system_error>
 
@@ -93,6 +94,20 @@ void AtomicDirectory::commit() {
                           << "\": " << ec.message());
     committed_ = true;
     syncPath(target_.parent_path().empty() ? fs::path(".") : target_.parent_path());
+}
+
+std::vector<std::string> AtomicDirectory::removeLeftovers(const fs::path& parent) {
+    static const std::string suffix = ".writing";
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(parent, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() > 1 + suffix.size() && name[0] == '.' && name.ends_with(suffix) && it->is_directory(ec))
+            removed.push_back(name);
+    }
+    std::sort(removed.begin(), removed.end());
+    for (const auto& name : removed) fs::remove_all(parent / name, ec);
+    return removed;
 }
 
 void AtomicDirectory::writeFile(const fs::path& file, const std::string& content) {

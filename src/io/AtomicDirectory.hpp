@@ -18,6 +18,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace era {
 
@@ -35,6 +36,10 @@ public:
 
     /// Write `content` to `file` atomically (temporary file in the same directory, then rename).
     static void writeFile(const std::filesystem::path& file, const std::string& content);
+
+    /// Remove the temporary directories (`.<name>.writing`) that a killed run left in `parent`;
+    /// returns their names.
+    static std::vector<std::string> removeLeftovers(const std::filesystem::path& parent);
 
 private:
     std::filesystem::path target_;

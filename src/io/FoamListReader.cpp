@@ -74,9 +74,10 @@ std::string FoamListReader::tokenAt(const char* from) const {
     const char* e = from;
     while (e < end_ && !isDelimiter(*e) && e - from < 40) ++e;
     std::string token(from, e);
+    bool binary = false;
     for (char& c : token)
-        if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
-    return "'" + token + "'";
+        if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?', binary = true;
+    return "'" + token + "'" + (binary ? " (binary data: does the header say 'format binary;'?)" : "");
 }
 
 void FoamListReader::expect(char c, const char* context) {

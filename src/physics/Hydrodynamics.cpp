@@ -119,6 +119,9 @@
 ///           pressureGradient standard;     // standard | interface (large density ratios)
 ///           skin             0.1;          // neighbour-list skin, fraction of the support radius
 ///           resortInterval   50;           // steps between spatial re-sorts (0: never)
+///           neighbourGrowthLimit 20;       // stop when a neighbour count exceeds this x the largest
+///                                          //   at the start (NeighbourWatch; a particle losing all
+///                                          //   its neighbours in a step stops the run too)
 ///           balsara          off;
 ///           velocityGradient standard;     // standard | corrected (solids: Randles-Libersky, also in continuity)
 ///           stressDivergence standard;     // standard | corrected (Bonet-Lok kernel gradient in the momentum equation)
@@ -132,6 +135,7 @@
 #include "materials/EquationOfState.hpp"
 #include "neighbours/NeighbourList.hpp"
 #include "physics/GhostParticles.hpp"
+#include "physics/NeighbourWatch.hpp"
 #include "physics/Package.hpp"
 #include "physics/SolidStress.hpp"
 
@@ -193,6 +197,12 @@ public:
         settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
         list_ = NeighbourList<D>(settings);
         resortInterval_ = dict.getOrDefault<long long>("resortInterval", 50);
+        const Real growth = dict.getScalarOrDefault("neighbourGrowthLimit", Dimensions::none(), 20);
+        if (!(growth > 1))
+            throw Error(str() << "neighbourGrowthLimit must be > 1 (a multiple of the largest neighbour count at "
+                                 "the start), not " << growth,
+                        dict.where("neighbourGrowthLimit"));
+        watch_ = NeighbourWatch({.growthLimit = growth});
 
         if (!context.materials)
             throw Error("hydrodynamics needs constant/materialProperties with the equation of state of each material",
@@ -251,6 +261,8 @@ public:
             store.addScalarField("rhoRef", Dimensions::density(), true, "density in the reference configuration");
         }
         if (solid_) solid_->registerFields(store, evolved);
+        if (!totalLagrangian_)
+            store.addLabelField("neighbours", false, "neighbour count at the last neighbour search");
     }
 
     void initialise(ParticleStore<D>& store) override {
@@ -258,9 +270,11 @@ public:
         for (const auto& set : store.sets()) {
             const Dictionary* material = materials_->findDict(set.material);
             if (!material) {
+                std::vector<std::string> names = materials_->dictKeys();
+                std::erase(names, std::string("FoamFile"));  // the file's header, not a material
                 throw Error(str() << "material '" << set.material << "' of particle set '" << set.name
                                   << "' is not in constant/materialProperties; its materials are "
-                                  << joinChoices(materials_->dictKeys()),
+                                  << joinChoices(names),
                             materials_->where());
             }
             eos_.push_back(EquationOfState::New(*material));
@@ -402,9 +416,11 @@ private:
         return vAll_;
     }
 
+    std::optional<Instability> instability(const ParticleStore<D>&) const override { return instability_; }
+
     /// Choose the ghosts (within the list's reach of the domain), then build the list over the
-    /// owned particles and the ghosts.
-    void buildNeighbours(const ParticleStore<D>& store) {
+    /// owned particles and the ghosts, and watch the neighbour counts (NeighbourWatch).
+    void buildNeighbours(ParticleStore<D>& store) {
         const Index n = store.size();
         const auto& h = store.scalar("h");
         if (ghosts_.active()) {
@@ -413,6 +429,7 @@ private:
             ghosts_.build(store.vector("x"), n, reach);
         }
         list_.build(positions(store), withGhosts(h, hAll_, n), kernel_.support(), n);
+        if (!instability_ && !totalLagrangian_) instability_ = watch_.check(list_.offsets(), store.label("neighbours"));
     }
 
     /// Material (set) index of every particle (refreshed when the store changes size) and ghost.
@@ -1028,6 +1045,8 @@ private:
     std::unique_ptr<KernelFunction> kernelFunction_;
     Kernel<D> kernel_;
     NeighbourList<D> list_;
+    NeighbourWatch watch_;
+    std::optional<Instability> instability_;  ///< the first sign of an unstable run the searches saw
     GhostParticles<D> ghosts_;
     bool axisymmetric_ = false;
     DensityPolicy density_ = DensityPolicy::summation;

@@ -22,9 +22,11 @@
 #include "core/Registry.hpp"
 #include "particles/ParticleStore.hpp"
 #include "physics/EvolvedFields.hpp"
+#include "physics/Instability.hpp"
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +93,8 @@ public:
     virtual double maxDeltaT(const ParticleStore<D>& /*store*/) const { return great; }
     /// Which particle sets this package's limit, and why (for the diagnosis of a collapsing step).
     virtual std::string describeDeltaTLimit(const ParticleStore<D>& /*store*/) const { return {}; }
+    /// After each step: a sign this package saw that the run has gone unstable (none by default).
+    virtual std::optional<Instability> instability(const ParticleStore<D>& /*store*/) const { return std::nullopt; }
 
 private:
     std::string name_;

@@ -6,6 +6,8 @@
 #include "core/Error.hpp"
 #include "io/AtomicDirectory.hpp"
 #include "io/ParticleFieldIO.hpp"
+#include "io/PvdCollection.hpp"
+#include "io/VtkWriter.hpp"
 
 #include <omp.h>
 
@@ -17,6 +19,7 @@
 #include <iomanip>
 #include <iostream>
 #include <ostream>
+#include <type_traits>
 
 namespace fs = std::filesystem;
 
@@ -24,6 +27,10 @@ namespace era {
 
 namespace {
 std::atomic<int> receivedSignal{0};
+
+/// The run's state beside uniform/time: the function objects' (as OpenFOAM keeps it) and the solver's.
+const fs::path functionObjectsFile = fs::path("uniform") / "functionObjects" / "functionObjectProperties";
+const fs::path solverFile = fs::path("uniform") / "solverProperties";
 
 extern "C" void onStopSignal(int signal) { receivedSignal = signal; }
 
@@ -185,12 +192,18 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
         vtk.set("writeControl", std::string("writeTime"));
         functions_.add(FunctionObject<D>::New("vtk", vtk, fo));
     }
+    // the state of the run that wrote the start time: its function objects' and the solver's own
+    if (fs::exists(startDir / functionObjectsFile)) functions_.restore(Dictionary::readFile(startDir / functionObjectsFile));
+    if (fs::exists(startDir / solverFile))
+        firstStableDeltaT_ = Dictionary::readFile(startDir / solverFile).getScalar("firstStableDeltaT", Dimensions::time());
 
     case_.controlDict.reportUnused();
     case_.sphProperties.reportUnused();
     case_.sphSchemes.reportUnused();
     case_.materialProperties.reportUnused();
 
+    for (const auto& leftover : AtomicDirectory::removeLeftovers(case_.layout.root()))
+        log_ << "Removed " << leftover << ": a time directory that an interrupted run did not finish writing\n";
     log_ << "Case dimension " << D << (context.geometry.empty() ? "" : " (" + context.geometry + ")") << ", "
          << store_.size() << " particles in " << store_.sets().size() << " sets, starting from time "
          << time_.startTimeName() << "\n";
@@ -236,40 +249,111 @@ double Solver<D>::stableDeltaT() const {
 }
 
 template <int D>
-void Solver<D>::checkState() const {
-    auto fail = [&](const std::string& field, Index i, const std::string& value) {
-        const auto& set = store_.sets()[store_.setOf(i)];
+std::optional<Instability> Solver<D>::findInstability() const {
+    auto printed = [](const auto& value) {
         std::ostringstream os;
-        os << "Non-finite " << field << " = " << value << " at time " << time_.name() << " (step " << time_.index()
-           << ")\n    particle " << i - set.begin << " of set '" << set.name << "' (id "
-           << store_.label("id")[i] << ") at x = (" << store_.vector("x")[i].transpose() << ")\n    last good write: "
-           << (lastWrite_.empty() ? time_.startTimeName() : lastWrite_);
-        throw Error(os.str());
+        if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+            os << value;
+        } else {
+            os << "(" << value.reshaped().transpose() << ")";
+        }
+        return os.str();
     };
     const Index n = store_.size();
     for (const char* name : {"x", "v"}) {
         const auto& f = store_.vector(name);
         for (Index i = 0; i < n; ++i)
-            if (!f[i].allFinite()) {
-                std::ostringstream v;
-                v << "(" << f[i].transpose() << ")";
-                fail(name, i, v.str());
-            }
+            if (!f[i].allFinite()) return Instability{"Non-finite", name, i, printed(f[i])};
     }
     for (const auto& p : evolved_.scalars) {
         const auto& f = store_.scalar(p.field);
         for (Index i = 0; i < n; ++i)
-            if (!std::isfinite(f[i])) fail(p.field, i, std::to_string(f[i]));
+            if (!std::isfinite(f[i])) return Instability{"Non-finite", p.field, i, printed(f[i])};
     }
     for (const auto& p : evolved_.tensors) {
         const auto& f = store_.tensor(p.field);
         for (Index i = 0; i < n; ++i)
-            if (!f[i].allFinite()) {
-                std::ostringstream v;
-                v << "(" << f[i].reshaped().transpose() << ")";
-                fail(p.field, i, v.str());
+            if (!f[i].allFinite()) return Instability{"Non-finite", p.field, i, printed(f[i])};
+    }
+    // a density, smoothing length or mass at or below zero: no equation of state or kernel holds there
+    struct Positive {
+        const char* field;
+        const char* quantity;
+    };
+    for (const Positive& q : {Positive{"rho", "density"}, Positive{"h", "smoothing length"}, Positive{"m", "mass"}}) {
+        if (!store_.has(q.field)) continue;
+        const auto& f = store_.scalar(q.field);
+        for (Index i = 0; i < n; ++i)
+            if (!(f[i] > 0)) {
+                const std::string what = !std::isfinite(f[i]) ? std::string("Non-finite")
+                                         : f[i] < 0           ? std::string("Negative ") + q.quantity
+                                                              : std::string("Zero ") + q.quantity;
+                return Instability{what, q.field, i, printed(f[i])};
             }
     }
+    for (const auto& p : packages_)
+        if (auto found = p->instability(store_)) return found;
+    return std::nullopt;
+}
+
+template <int D>
+std::string Solver<D>::dumpForParaView() const {
+    // every set at this step, beside the run's VTK output: VTK/instability/<set>.vtp and a .pvd
+    try {
+        const fs::path dir = case_.layout.vtk() / "instability";
+        const fs::path collection = case_.layout.vtk() / "instability.pvd";
+        fs::remove_all(dir);
+        fs::remove(collection);
+        PvdCollection pvd(collection);
+        for (const auto& set : store_.sets()) {
+            const fs::path file = dir / (set.name + ".vtp");
+            writeVtkSet(file, store_, set, time_.value());
+            pvd.add(time_.value(), set.name, file);
+        }
+        pvd.write();
+        return fs::relative(collection, case_.layout.root()).string();
+    } catch (const std::exception& e) {
+        return std::string("(not written: ") + e.what() + ")";
+    }
+}
+
+template <int D>
+void Solver<D>::stopUnstable(const std::string& diagnosis) const {
+    throw Error(str() << diagnosis << "\n    last good write: " << (lastWrite_.empty() ? time_.startTimeName() : lastWrite_)
+                      << "\n    the state of this step, for ParaView: " << dumpForParaView());
+}
+
+template <int D>
+std::string Solver<D>::describe(const Instability& found) const {
+    std::ostringstream os;
+    os << found.what << " " << found.field << " = " << found.value << " at time " << time_.name() << " (step "
+       << time_.index() << ")";
+    if (found.particle >= 0) {
+        const Index i = found.particle;
+        const auto& set = store_.sets()[store_.setOf(i)];
+        os << "\n    particle " << i - set.begin << " of set '" << set.name << "' (id " << store_.label("id")[i]
+           << ") at x = (" << store_.vector("x")[i].transpose() << ")";
+    }
+    if (!found.detail.empty()) os << "\n    " << found.detail;
+    return os.str();
+}
+
+template <int D>
+void Solver<D>::checkState() const {
+    if (const auto found = findInstability()) stopUnstable(describe(*found));
+}
+
+template <int D>
+void Solver<D>::checkStartState() const {
+    const auto found = findInstability();
+    if (!found) return;
+    std::ostringstream os;
+    os << "The start time holds a state no run can start from:\n" << describe(*found);
+    if (found->particle >= 0)
+        os << "\n    file: "
+           << (fs::path(time_.startTimeName()) / "particles" / store_.sets()[store_.setOf(found->particle)].name /
+               found->field).string();
+    throw Error(os.str());
 }
 
 template <int D>
@@ -284,12 +368,27 @@ void Solver<D>::write() {
         options.location = name;
         writeParticleFields(dir.path(), store_, options, case_.startInfo.geometry);
         writeTimeState(dir.path(), time_.state());
+        writeRunState(dir.path(), name);
         domain_.write(dir.path(), store_);
         dir.commit();
     }
     lastWrite_ = name;
     for (const auto& old : time_.written()) fs::remove_all(case_.layout.timePath(old));
     stageSeconds_["write"] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <int D>
+void Solver<D>::writeRunState(const fs::path& dir, const std::string& name) const {
+    fs::create_directories(dir / functionObjectsFile.parent_path());
+    FoamFileHeader header;
+    header.location = name + "/uniform/functionObjects";
+    header.object = "functionObjectProperties";
+    writeDictionaryFile(dir / functionObjectsFile, functions_.state(name + "/" + functionObjectsFile.string()), header);
+    Dictionary solver(name + "/" + solverFile.string());
+    solver.set("firstStableDeltaT", firstStableDeltaT_);
+    header.location = name + "/uniform";
+    header.object = "solverProperties";
+    writeDictionaryFile(dir / solverFile, solver, header);
 }
 
 template <int D>
@@ -307,6 +406,7 @@ void Solver<D>::report() {
 template <int D>
 int Solver<D>::run() {
     installStopHandlers();
+    checkStartState();
     if (domain_.apply(store_) > 0) stateComplete_ = false;
     if (const std::string removed = domain_.report(time_.name(), time_.index()); !removed.empty()) log_ << removed << "\n";
     // The state at the start must be complete (pressure, sound speed, rates) before the first
@@ -337,8 +437,7 @@ int Solver<D>::run() {
                 const std::string why = p->describeDeltaTLimit(store_);
                 if (!why.empty()) os << "\n    " << why;
             }
-            os << "\n    last good write: " << (lastWrite_.empty() ? time_.startTimeName() : lastWrite_);
-            throw Error(os.str());
+            stopUnstable(os.str());
         }
         const double dt = time_.setDeltaT(stable);
         time_.advance();

@@ -7,8 +7,19 @@
 ///
 ///       dt from the packages' votes -> integrator step (evaluating the stages
 ///       neighbours -> density -> equationOfState -> burn -> boundaries -> forces of every package)
-///       -> checks (a non-finite value stops the run with a diagnosis) -> function objects
-///       -> write the time directory (atomically) and purge old ones.
+///       -> checks -> function objects -> write the time directory (atomically) and purge old ones.
+///
+///   The checks stop an unstable run with a diagnosis (what, the field and its value, time, step,
+///   the particle's set, index, id and position, the last good write) and write the state of the
+///   offending step for ParaView (VTK/instability.pvd): a non-finite position, velocity or evolved
+///   field, a density or smoothing length at or below zero, a particle that lost all its
+///   neighbours or a neighbour count that exploded (physics/NeighbourWatch.hpp), and a stable
+///   time step collapsing below `deltaTCollapse` times the first step's.
+///
+///   A time directory holds, beside the fields and uniform/time, the state of the function
+///   objects (uniform/functionObjects/functionObjectProperties) and the solver's reference step
+///   for `deltaTCollapse` (uniform/solverProperties): a restart from it goes on as the
+///   uninterrupted run.
 ///
 ///   SIGINT and SIGTERM stop the run after the current step with a complete time directory
 ///   written (stopAt writeNow), and the run then exits with status 1.
@@ -34,9 +45,11 @@
 #include "postProcessing/FunctionObject.hpp"
 #include "time/Time.hpp"
 
+#include <filesystem>
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -76,8 +89,23 @@ public:
 private:
     void evaluate(double t);
     double stableDeltaT() const;
+    /// Stop with a diagnosis if the state after a step is unstable (findInstability).
     void checkState() const;
+    /// Error naming the file if the start time holds such a state (a non-finite or negative value read).
+    void checkStartState() const;
+    /// What, field, value, time, step, and the particle's set, index, id and position.
+    std::string describe(const Instability& found) const;
+    /// Non-finite x, v or evolved field, a density or h <= 0, or a package's sign (neighbours).
+    std::optional<Instability> findInstability() const;
+    /// Error with `diagnosis`, the last good write and the state of this step written for ParaView.
+    [[noreturn]] void stopUnstable(const std::string& diagnosis) const;
+    /// Write every set at this step to VTK/instability/<set>.vtp and VTK/instability.pvd; returns
+    /// the .pvd relative to the case (or why it could not be written).
+    std::string dumpForParaView() const;
     void write();
+    /// uniform/functionObjects/functionObjectProperties and uniform/solverProperties of `dir`
+    /// (the time directory `name` being written): what a restart from it needs beyond the fields.
+    void writeRunState(const std::filesystem::path& dir, const std::string& name) const;
     void report();
 
     SolverCase& case_;

@@ -41,7 +41,10 @@ void Conservation<D>::execute(const ParticleStore<D>& store, double time) {
                         this->where());
         *file_ << "# conservation: totals over all particles; dE/E0 = (E - E0)/E0 since the first row\n"
                << "# Time\tmass\tmomentum_x\tmomentum_y\tmomentum_z\tkinetic\tinternal\ttotalEnergy\tdE/E0\n";
+    }
+    if (!haveEnergy0_) {
         energy0_ = energy;
+        haveEnergy0_ = true;
     }
     std::string row = formatNumber(time, p) + '\t' + formatNumber(t[0], p);
     for (int d = 0; d < 3; ++d) row += '\t' + (d < D ? formatNumber(t[1 + d], p) : std::string("0"));
@@ -51,6 +54,19 @@ void Conservation<D>::execute(const ParticleStore<D>& store, double time) {
     if (!*file_)
         throw Error(str() << "conservation '" << this->name() << "': writing " << path.string() << " failed",
                     this->where());
+}
+
+template <int D>
+void Conservation<D>::writeState(Dictionary& state) const {
+    if (haveEnergy0_) state.set("energy0", energy0_);
+}
+
+template <int D>
+void Conservation<D>::readState(const Dictionary& state) {
+    if (state.found("energy0")) {
+        energy0_ = state.get<Real>("energy0");
+        haveEnergy0_ = true;
+    }
 }
 
 template class Conservation<1>;

@@ -92,6 +92,20 @@ bool FunctionObject<D>::isTime(const SampleTime& time) {
 }
 
 template <int D>
+void FunctionObject<D>::saveState(Dictionary& state) const {
+    state.set("writeTimesSeen", stepsSeen_);
+    if (lastInterval_ != std::numeric_limits<long long>::min()) state.set("lastInterval", lastInterval_);
+    writeState(state);
+}
+
+template <int D>
+void FunctionObject<D>::restoreState(const Dictionary& state) {
+    stepsSeen_ = state.getOrDefault<long long>("writeTimesSeen", stepsSeen_);
+    lastInterval_ = state.getOrDefault<long long>("lastInterval", lastInterval_);
+    readState(state);
+}
+
+template <int D>
 const CaseLayout& FunctionObject<D>::layout() const {
     if (!context_.layout)
         throw Error(str() << "Function object '" << name_ << "' has no case to write into (no CaseLayout in its context)",
@@ -193,6 +207,20 @@ void FunctionObjectList<D>::step(const ParticleStore<D>& store, const SampleTime
 template <int D>
 void FunctionObjectList<D>::end() {
     for (auto& object : objects_) object->end();
+}
+
+template <int D>
+Dictionary FunctionObjectList<D>::state(const std::string& path) const {
+    Dictionary state(path);
+    for (const auto& object : objects_) object->saveState(state.addDict(object->name()));
+    return state;
+}
+
+template <int D>
+void FunctionObjectList<D>::restore(const Dictionary& state) {
+    for (auto& object : objects_)
+        if (const Dictionary* own = state.findDict(object->name())) object->restoreState(*own);
+    state.markAllUsed();
 }
 
 template <int D>

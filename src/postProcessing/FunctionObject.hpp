@@ -103,11 +103,20 @@ public:
     /// At the end of the run / pass.
     virtual void end() {}
 
+    /// The state a restarted run needs to go on as the uninterrupted one would (the write
+    /// control's counters and what `writeState` adds), kept in each time directory's
+    /// uniform/functionObjects/functionObjectProperties as OpenFOAM keeps it.
+    void saveState(Dictionary& state) const;
+    void restoreState(const Dictionary& state);
+
 protected:
     /// Check store-dependent settings (field and set names); called once, at the first step().
     virtual void prepare(const ParticleStore<D>& /*store*/) {}
     /// Sample and write now.
     virtual void execute(const ParticleStore<D>& store, double time) = 0;
+    /// A derived object's own restart state (e.g. a reference value taken at the first sample).
+    virtual void writeState(Dictionary& /*state*/) const {}
+    virtual void readState(const Dictionary& /*state*/) {}
 
     /// postProcessing/<name>/<startTime>/ (created on each call; call it when writing).
     std::filesystem::path outputDirectory() const;
@@ -154,6 +163,11 @@ public:
     void step(const ParticleStore<D>& store, const SampleTime& time);
     void end();
     std::size_t size() const { return objects_.size(); }
+
+    /// Every object's restart state, one sub-dictionary per object name (FunctionObject::saveState).
+    Dictionary state(const std::string& path) const;
+    /// Restore each object that has a sub-dictionary in `state` (a start time written by sphSolve).
+    void restore(const Dictionary& state);
 
     /// Append an object built by the application (e.g. sphSolve's implicit `vtk`).
     void add(std::unique_ptr<FunctionObject<D>> object);

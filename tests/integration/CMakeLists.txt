@@ -36,3 +36,15 @@ add_test(NAME integration.utilities.commandLineAndBadInput
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/utilities/testUtilities.py)
 set_tests_properties(integration.utilities.commandLineAndBadInput PROPERTIES
                      LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)
+
+# Exact restart with all physics on, kill -9 in a write, diagnosed instabilities (~15 s); the
+# catalogue of bad input (~7 s)
+foreach(name reliability badInputCatalogue)
+    string(SUBSTRING ${name} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${name} 1 -1 rest)
+    add_test(NAME integration.utilities.${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/utilities/test${first}${rest}.py)
+    set_tests_properties(integration.utilities.${name} PROPERTIES
+                         LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)
+endforeach()
