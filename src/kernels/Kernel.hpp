@@ -70,6 +70,12 @@ public:
         return power<D + 1>(hInv) * invDq_ * derivative(c, t);
     }
 
+    /// The pair's mean (dW/dr(r, h_i) + dW/dr(r, h_j)) / 2, one table lookup when h_i == h_j.
+    Real meanDWdr(Real r, Real hi, Real hj) const {
+        return hi == hj ? dWdr(r, hi) : 0.5 * (dWdr(r, hi) + dWdr(r, hj));
+    }
+    /// The pair's mean (W(r, h_i) + W(r, h_j)) / 2, one table lookup when h_i == h_j.
+    Real meanW(Real r, Real hi, Real hj) const { return hi == hj ? W(r, hi) : 0.5 * (W(r, hi) + W(r, hj)); }
     /// W and dW/dr at once.
     void evaluate(Real r, Real h, Real& W, Real& dWdr) const {
         const Real hInv = 1 / h;

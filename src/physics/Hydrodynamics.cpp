@@ -473,6 +473,24 @@ private:
                density_ == DensityPolicy::hybridSummation;
     }
     /// |r| bounded below by h/4 near the axis (r-z).
+    /// f^n, by multiplication for the integer exponents 1 to 8 (the artificial stress's n = 4 of
+    /// Monaghan 2000): std::pow per pair was a third of a solid step.
+    static Real powerOf(Real f, Real n) {
+        const int k = static_cast<int>(n);
+        if (k != n || k < 1 || k > 8) return std::pow(f, n);
+        const Real f2 = f * f, f4 = f2 * f2;
+        switch (k) {
+            case 1: return f;
+            case 2: return f2;
+            case 3: return f2 * f;
+            case 4: return f4;
+            case 5: return f4 * f;
+            case 6: return f4 * f2;
+            case 7: return f4 * f2 * f;
+            default: return f4 * f4;
+        }
+    }
+
     static Real radius(const Vector& x, Real h) { return std::max<Real>(std::abs(x[0]), 0.25 * h); }
 
     void density(ParticleStore<D>& store) {
@@ -493,6 +511,25 @@ private:
         Real* switched = density_ == DensityPolicy::generalisedSwitch || density_ == DensityPolicy::hybridSummation
                              ? store.scalar("densitySwitch").data()
                              : nullptr;
+        const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
+        if (density_ == DensityPolicy::summation) {
+            // rho_i = sum_j m_j W_ij: the common case, without the policies' branches
+#pragma omp parallel for schedule(static)
+            for (Index i = 0; i < n; ++i) {
+                const Real hi = h[i], reach2 = (support * hi) * (support * hi);
+                Real sum = m[i] * kernel.W0(hi);
+                for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                    const Index j = neighbours[k];
+                    const Real r2 = (x[i] - x[j]).squaredNorm();
+                    if (r2 >= reach2) continue;
+                    sum += m[j] * kernel.W(std::sqrt(r2), hi);
+                }
+                rhoNew_[i] = sum;
+            }
+            store.scalar("rho").swap(rhoNew_);
+            updateSmoothingLength(store);
+            return;
+        }
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
             const Real hi = h[i];
@@ -673,6 +710,7 @@ private:
             }
         }
 
+        const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
 #pragma omp parallel for schedule(static)
         for (Index i = 0; i < n; ++i) {
             const Real pi = p[i] / (rho[i] * rho[i]);
@@ -692,10 +730,12 @@ private:
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const Index j = neighbours[k];
                 const Vector xij = x[i] - x[j];
-                const Real r = xij.norm();
+                const Real r2 = xij.squaredNorm();
+                const Real reach = support * std::max(h[i], h[j]);
+                if (r2 >= reach * reach || r2 == 0) continue;
+                const Real r = std::sqrt(r2);
                 const Real hij = 0.5 * (h[i] + h[j]);
-                if (r >= support * std::max(h[i], h[j]) || r == 0) continue;
-                const Real dWdr = 0.5 * (kernel_.dWdr(r, h[i]) + kernel_.dWdr(r, h[j]));
+                const Real dWdr = kernel.meanDWdr(r, h[i], h[j]);
                 const Vector gradW = (dWdr / r) * xij;
                 const Vector vij = v[i] - v[j];
                 const Real vdotx = vij.dot(xij);
@@ -742,8 +782,8 @@ private:
                     // the larger exponent of the pair's two materials (0 where neither has one)
                     const Real exponentIJ = R ? std::max(exponentI, (*exponent)[set[j]]) : 0;
                     if (exponentIJ > 0) {
-                        const Real f = 0.5 * (kernel_.W(r, h[i]) + kernel_.W(r, h[j])) / (0.5 * (wRef[i] + wRef[j]));
-                        const Real fn = std::pow(f, exponentIJ);
+                        const Real f = kernel.meanW(r, h[i], h[j]) / (0.5 * (wRef[i] + wRef[j]));
+                        const Real fn = powerOf(f, exponentIJ);
                         stress += fn * (R[i] + R[j]);
                         own += fn * R[i];
                         other += fn * R[j];
@@ -814,7 +854,7 @@ private:
             const Vector xij = x[i] - x[j];
             const Real r = xij.norm();
             if (r >= kernel_.support() * std::max(h[i], h[j]) || r == 0) continue;
-            const Real dWdr = 0.5 * (kernel_.dWdr(r, h[i]) + kernel_.dWdr(r, h[j]));
+            const Real dWdr = kernel_.meanDWdr(r, h[i], h[j]);
             moment -= (mass[j] / rho[j]) * xij * ((dWdr / r) * xij).transpose();
         }
         return moment;
@@ -880,7 +920,7 @@ private:
         const Vector Xij = xRef[i] - xRef[j];
         const Real r = Xij.norm();
         if (r >= kernel_.support() * std::max(h[i], h[j]) || r == 0) return false;
-        gradW = (0.5 * (kernel_.dWdr(r, h[i]) + kernel_.dWdr(r, h[j])) / r) * Xij;
+        gradW = (kernel_.meanDWdr(r, h[i], h[j]) / r) * Xij;
         return true;
     }
 
@@ -990,7 +1030,7 @@ private:
                     const Vector unit = xij / r;
                     const Real mismatch = ((deformation_[i] + deformation_[j]) * Xij - 2 * xij).dot(unit);
                     const Real modulus = 0.5 * (rhoRef[i] * c[i] * c[i] + rhoRef[j] * c[j] * c[j]);
-                    const Real w0 = 0.5 * (kernel_.W(r0, h[i]) + kernel_.W(r0, h[j]));
+                    const Real w0 = kernel_.meanW(r0, h[i], h[j]);
                     const Vector f = (0.5 * hourglass_ * V0i * V0j * w0 * modulus / (r0 * r0) * mismatch) * unit;
                     ai += f / m[i];
                     dei -= 0.5 * f.dot(vij) / m[i];
@@ -1000,7 +1040,7 @@ private:
                 const Real vdotx = vij.dot(xij);
                 if (vdotx < 0 && r > 0 && r < support * std::max(h[i], h[j])) {
                     const Real Pi = viscosity(i, j, r, hij, vdotx, c, rho, set, muMax);
-                    const Vector gradW = (0.5 * (kernel_.dWdr(r, h[i]) + kernel_.dWdr(r, h[j])) / r) * xij;
+                    const Vector gradW = (kernel_.meanDWdr(r, h[i], h[j]) / r) * xij;
                     ai -= m[j] * Pi * gradW;
                     dei += 0.5 * m[j] * Pi * vij.dot(gradW);
                 }
