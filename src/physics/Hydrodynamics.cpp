@@ -358,6 +358,35 @@ public:
         return dt;
     }
 
+    /// The neighbour counts of the owned particles at the last neighbour search: within the
+    /// kernel's support, and in the list (with its skin).
+    std::string runSummary(const ParticleStore<D>& store) const override {
+        const Index n = std::min<Index>(store.size(), static_cast<Index>(list_.offsets().size()) - 1);
+        if (n <= 0) return {};
+        const auto& x = store.vector("x");
+        const auto& h = store.scalar("h");
+        const auto& offsets = list_.offsets();
+        const auto& neighbours = list_.neighbours();
+        const auto& all = ghosts_.active() ? xAll_ : x;  // with the ghosts of the last refresh
+        const auto& hs = ghosts_.active() ? hAll_ : h;
+        const Real support = kernel_.support();
+        long long within = 0, largest = 0;
+        for (Index i = 0; i < n; ++i) {
+            long long count = 0;
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbours[k];
+                if (j < static_cast<Index>(std::min(all.size(), hs.size())) &&
+                    (all[i] - all[j]).norm() < support * std::max(hs[i], hs[j]))
+                    ++count;
+            }
+            within += count;
+            largest = std::max(largest, count);
+        }
+        return str() << "Neighbours: mean " << static_cast<double>(within) / n << " within the support ("
+                     << static_cast<double>(offsets[n] - offsets[0]) / n << " in the list with its skin), largest "
+                     << largest;
+    }
+
     std::string describeDeltaTLimit(const ParticleStore<D>& store) const override {
         const auto& h = store.scalar("h");
         const auto& accel = store.vector("dvdt");

@@ -95,6 +95,8 @@ public:
     virtual std::string describeDeltaTLimit(const ParticleStore<D>& /*store*/) const { return {}; }
     /// After each step: a sign this package saw that the run has gone unstable (none by default).
     virtual std::optional<Instability> instability(const ParticleStore<D>& /*store*/) const { return std::nullopt; }
+    /// Lines for the end of the run's log (e.g. the neighbour counts); empty by default.
+    virtual std::string runSummary(const ParticleStore<D>& /*store*/) const { return {}; }
 
 private:
     std::string name_;

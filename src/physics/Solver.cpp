@@ -419,6 +419,7 @@ int Solver<D>::run() {
     functions_.step(store_, SampleTime{time_.value(), time_.index(), true});
 
     log_ << "Starting time loop\n\n";
+    stageSeconds_.clear();  // the stages of the time loop only (not the first evaluation's)
     const auto loopStart = std::chrono::steady_clock::now();
     long long steps = 0;
     while (time_.running()) {
@@ -477,6 +478,8 @@ int Solver<D>::run() {
              << " million particle-steps/s";
     log_ << "\nTime by stage (s, integrate includes the stages):";
     for (const auto& [k, v] : stageSeconds_) log_ << " " << k << " " << v;
+    for (const auto& p : packages_)
+        if (const std::string summary = p->runSummary(store_); !summary.empty()) log_ << "\n" << summary;
     log_ << "\n\nEnd\n\n";
 
     if (stopSignal() != 0) {
