@@ -48,3 +48,10 @@ foreach(name reliability badInputCatalogue)
     set_tests_properties(integration.utilities.${name} PROPERTIES
                          LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)
 endforeach()
+
+# The performance benchmark runs (bench/performance -quick: every scene at 1e4 particles, 5 steps,
+# once); its numbers are the docs' (docs/performance.md), not a test's.
+add_test(NAME integration.bench.performanceRuns
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/performance -quick -out ${CMAKE_CURRENT_BINARY_DIR}/benchPerformance)
+set_tests_properties(integration.bench.performanceRuns PROPERTIES LABELS integration TIMEOUT 300
+                     ENVIRONMENT "${eraEnvironment};PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
