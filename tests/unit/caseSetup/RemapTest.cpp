@@ -24,6 +24,18 @@ using era::test::parse;
 namespace fs = std::filesystem;
 constexpr Real pi = std::numbers::pi;
 
+/// The fields eraCaseSetup writes for every particle (ParticleGenerator.hpp).
+template <int D>
+void addInitialFields(ParticleStore<D>& store) {
+    store.addVectorField("x", Dimensions::length());
+    store.addVectorField("v", Dimensions::velocity());
+    store.addScalarField("m", Dimensions::mass());
+    store.addScalarField("rho", Dimensions::density());
+    store.addScalarField("e", Dimensions::specificEnergy());
+    store.addScalarField("h", Dimensions::length());
+    store.addLabelField("id");
+}
+
 /// J2 of a D x D deviatoric stress with the out-of-plane normal component -(trace).
 template <class T>
 Real secondInvariant(const T& S) {
@@ -44,13 +56,7 @@ public:
         std::ofstream(root_ / "system" / "controlDict") << "FoamFile { version 2.0; format ascii; class dictionary; "
                                                           "object controlDict; }\n";
         ParticleStore<2> store;
-        store.addVectorField("x", Dimensions::length());
-        store.addVectorField("v", Dimensions::velocity());
-        store.addScalarField("m", Dimensions::mass());
-        store.addScalarField("rho", Dimensions::density());
-        store.addScalarField("e", Dimensions::specificEnergy());
-        store.addScalarField("h", Dimensions::length());
-        store.addLabelField("id");
+        addInitialFields(store);
         store.addScalarField("epsP", Dimensions::none());
         store.addTensorField("S", Dimensions::pressure());
         store.addSet("liner", "copper", static_cast<Index>(points.size()));
@@ -94,13 +100,7 @@ ParticleStore<D> remap(const SourceCase& source, const std::string& text, bool a
     t.replace(t.find("SRC"), 3, source.root().string());
     const Dictionary dict = parse(t);
     ParticleStore<D> store;
-    store.addVectorField("x", Dimensions::length());
-    store.addVectorField("v", Dimensions::velocity());
-    store.addScalarField("m", Dimensions::mass());
-    store.addScalarField("rho", Dimensions::density());
-    store.addScalarField("e", Dimensions::specificEnergy());
-    store.addScalarField("h", Dimensions::length());
-    store.addLabelField("id");
+    addInitialFields(store);
     remapParticles<D>(dict, fs::temp_directory_path(), axisymmetric, store, summary);
     return store;
 }
