@@ -20,9 +20,13 @@ import subprocess
 import tempfile
 import time
 import unittest
+from functools import partial
+
+import caseFiles
 
 BIN = os.environ["ERA_BUILD_BIN"]
 SOURCE = os.environ["ERA_SOURCE_DIR"]
+edit = partial(caseFiles.edit, count=1)  # the first occurrence
 CATALOGUE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "badInputCatalogue.md")
 
 SHAPED_CHARGE = """FoamFile { version 2.0; format ascii; class dictionary; object caseSetupDict; }
@@ -54,13 +58,6 @@ generators
 """
 
 
-def edit(path, old, new, count=1):
-    with open(path, "rb") as f:
-        data = f.read()
-    old, new = (s.encode() if isinstance(s, str) else s for s in (old, new))
-    assert old in data, f"{old!r} not in {path}"
-    with open(path, "wb") as f:
-        f.write(data.replace(old, new, count))
 
 
 def truncate(path, fraction):

@@ -27,9 +27,14 @@ import tempfile
 import time
 import unittest
 import xml.etree.ElementTree as ET
+from functools import partial
+
+import caseFiles
+from caseFiles import read_bytes
 
 BIN = os.environ["ERA_BUILD_BIN"]
 SOURCE = os.environ["ERA_SOURCE_DIR"]
+edit = partial(caseFiles.edit, count=1)  # the first occurrence
 
 
 def run(app, case, *args, check=0, threads="1"):
@@ -42,12 +47,6 @@ def run(app, case, *args, check=0, threads="1"):
     return p
 
 
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new, 1))
 
 
 def set_entry(path, key, value):
@@ -60,9 +59,6 @@ def set_entry(path, key, value):
         f.write(text)
 
 
-def read_bytes(path):
-    with open(path, "rb") as f:
-        return f.read()
 
 
 def copy_tutorial(tmp, tutorial, name):

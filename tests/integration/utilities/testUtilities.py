@@ -8,15 +8,15 @@ SIGTERM, and a restart that reproduces the uninterrupted run bit for bit.
 Each message checked here is also printed, so the test log shows what a user sees.
 """
 import os
-import re
 import shutil
 import signal
 import subprocess
-import sys
 import tempfile
 import time
 import unittest
 import xml.etree.ElementTree as ET
+
+from caseFiles import edit, read_bytes
 
 BIN = os.environ["ERA_BUILD_BIN"]
 SOURCE = os.environ["ERA_SOURCE_DIR"]
@@ -34,17 +34,8 @@ def run(app, *args, case=None, check=None):
     return p
 
 
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
-def read_bytes(path):
-    with open(path, "rb") as f:
-        return f.read()
 
 
 def line_of(path, needle):
