@@ -103,6 +103,17 @@
 ///   pair forces, which brings the hoop work with it (pairForces below). h_i = eta
 ///   (mu_i/rho_i)^(1/2). The axis r = 0 is a symmetry plane (r -> -r, v_r -> -v_r; a particle that
 ///   crosses it is reflected); near it 1/r uses max(r, h/4) (Spheral's safeInv(r, h/4)).
+///   The hoop strain rate v_r/r of the continuity equation and the stress rate is the particle's
+///   own (`hoopRate local`) or its SPH interpolant sum_j V_j W_ij v_r,j/r_j, i included
+///   (`hoopRate interpolated`; a mirror image across the axis has its source's v_r/r). The
+///   in-plane divergence sum_j V_j v_ji . grad W is an SPH sum too: where the support is one-sided
+///   (a free surface) it sees only a share of the rate (half at a flat surface, for v_r = a r),
+///   the interpolated hoop rate three quarters, the local one all of it. The surplus compresses a
+///   converging free surface, with the local rate without bound: in tutorials/era/jetFormation
+///   the liner's inner surface, its own pressure pushing it on towards the axis, reached 3 to
+///   11 rho0 and the Mie-Gruneisen cap (3.3 TPa); with `interpolated` (and a variable h, which
+///   keeps the stretching jet's particles in contact) the densest stays below 1.4 rho0 and
+///   about 90 GPa, what the collapse can give.
 ///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
@@ -124,6 +135,7 @@
 ///                                          //   its neighbours in a step stops the run too)
 ///           balsara          off;
 ///           velocityGradient standard;     // standard | corrected (solids: Randles-Libersky, also in continuity)
+///           hoopRate         local;        // local | interpolated (r-z: v_r/r of i, or its SPH interpolant)
 ///           stressDivergence standard;     // standard | corrected (Bonet-Lok kernel gradient in the momentum equation)
 ///           formulation      updatedLagrangian;  // updatedLagrangian | totalLagrangian (one elastic body, below)
 ///       }
@@ -168,6 +180,9 @@ public:
             axis.set("normal", Vector3(-1, 0, 0));
             ghosts_.add(GhostBoundary<D>::New("axis", axis));
         }
+        interpolatedHoop_ = dict.getWordOrDefault("hoopRate", {"local", "interpolated"}, "local") == "interpolated";
+        if (!axisymmetric_ && dict.found("hoopRate"))
+            throw Error("hoopRate is for geometry axisymmetric only (the case is planar)", dict.where("hoopRate"));
         const std::string density = dict.getWordOrDefault(
             "density",
             {"summation", "continuity", "generalised", "generalisedSwitch", "ownMassSummation", "hybridSummation"},
@@ -748,6 +763,7 @@ private:
             const Real toAreal = RZ ? 1 / (2 * std::numbers::pi * radius(x[i], h[i])) : 0;
             Vector ai = Vector::Zero();
             Real dei = 0, drhoi = 0, muMax = 0;
+            [[maybe_unused]] Real hoopSum = 0;  // r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
             [[maybe_unused]] Tensor Ti, gradV, moment;
             [[maybe_unused]] Real exponentI = 0;
             if constexpr (Solid) {
@@ -804,6 +820,12 @@ private:
                     if constexpr (RZ) dei += radialShare * (termI + termJ) * gradW[0];
                 }
                 drhoi += mu[j] / rho[j] * work;
+                if constexpr (RZ) {
+                    // a mirror image across the axis (r < 0, v_r reversed) has its source's v_r/r
+                    if (interpolatedHoop_)
+                        hoopSum += mu[j] / rho[j] * kernel.meanW(r, h[i], h[j]) * v[j][0] /
+                                   std::copysign(radius(x[j], h[j]), x[j][0]);
+                }
                 if constexpr (Solid) {
                     Tensor own = Ti;
                     Tensor other = S[j] / (rho[j] * rho[j]);
@@ -829,6 +851,7 @@ private:
                     if (correctedGradient_ && !correction) moment -= volume * xij * gradW.transpose();
                 }
             }
+            [[maybe_unused]] const Real hoop = RZ ? hoopStrainRate(i, x, v, h, mu, rho, kernel, hoopSum) : 0;
             if constexpr (Solid) {
                 if (correction) {
                     gradV = gradV * correction[i].transpose();  // sum_j V_j (v_j - v_i) (C_i grad W)^T
@@ -837,7 +860,6 @@ private:
                     gradV = gradV * moment.inverse();
                     drhoi = -gradV.trace();  // continuity with the same divergence
                 }
-                const Real hoop = RZ ? v[i][0] / radius(x[i], h[i]) : 0;
                 solid_->rates(i, gradV, hoop, S[i], dSdt[i], epsDot[i]);
                 if constexpr (RZ && D == 2) {
                     // the radial hoop term of div S, (S_rr - S_thth)/(rho r); the internal energy
@@ -850,12 +872,23 @@ private:
                     dei -= v[i][0] * hoopForce;
                 }
             }
-            if constexpr (RZ) drhoi -= v[i][0] / radius(x[i], h[i]);  // the hoop part of div v
+            if constexpr (RZ) drhoi -= hoop;  // the hoop part of div v
             a[i] += ai;
             dedt[i] += dei;
             if (drhodt && !(summed && summed[i] == 0)) drhodt[i] += rho[i] * drhoi;
             vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMax);
         }
+    }
+
+    /// r-z: the hoop strain rate v_r/r of particle i (`hoopRate`, the class description): local
+    /// v_r,i / r_i, or its SPH interpolant hoopSum + V_i W_ii v_r,i / r_i, hoopSum the neighbours'
+    /// sum_j V_j W_ij v_r,j / r_j.
+    Real hoopStrainRate(Index i, const std::vector<Vector>& x, const std::vector<Vector>& v,
+                        const std::vector<Real>& h, const std::vector<Real>& mu, const std::vector<Real>& rho,
+                        const Kernel<D>& kernel, Real hoopSum) const {
+        const Real own = v[i][0] / radius(x[i], h[i]);
+        if (!interpolatedHoop_) return own;
+        return hoopSum + mu[i] / rho[i] * kernel.W0(h[i]) * own;
     }
 
     /// The Monaghan & Gingold (1983) viscosity Pi_ij of an approaching pair (v_ij . x_ij < 0) at
@@ -1118,6 +1151,7 @@ private:
     std::optional<Instability> instability_;  ///< the first sign of an unstable run the searches saw
     GhostParticles<D> ghosts_;
     bool axisymmetric_ = false;
+    bool interpolatedHoop_ = false;  ///< r-z `hoopRate interpolated`
     DensityPolicy density_ = DensityPolicy::summation;
     Real xi_ = 0.2;
     Real shepardLimit_ = 0.95;

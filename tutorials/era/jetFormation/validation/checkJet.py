@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """The jet of the Table I charge (run ./Allrun first): its tip from the jetTip function object
-and the PER band of the liner's apex elements (etc/python/eraShapedCharge.py: Pugh,
+against the PER band of the liner's apex elements (etc/python/eraShapedCharge.py: Pugh,
 Eichelberger & Rostoker with each element's open-faced Gurney collapse velocity; a sanity
-band, not a reference), reported; the over-compressed liner particles, reported; checked: the
-jet forms, its share of the liner's mass against the steady (Birkhoff) sin^2(alpha/2), and
-the total energy.
+band, not a reference). Checked: the jet forms and stays whole, its head's velocity is in the
+band, no liner particle is compressed beyond what the collapse can give, its share of the
+liner's mass against the steady (Birkhoff) sin^2(alpha/2), and the total energy.
 
     checkJet.py CASE
 """
@@ -45,18 +45,25 @@ print(f"the coherent jet's head (two jet neighbours within 2 h), reported: at t 
       f"{1e3 * whole['position'][-1]:.1f} mm, {np.mean(whole['velocity'][wholeLate]):.0f} m/s over the last 5 us")
 print(f"jet (r < 3 mm, v_z > 2 km/s): {100 * share:.1f} % of the liner's mass (steady theory sin^2(alpha/2) = "
       f"{100 * steady:.1f} %); {inJet.sum()} particles")
-print(f"DEFECT (reported, README): {compressed.sum()} liner particles above 1.5 rho0, the densest at "
-      f"{liner['rho'].max() / 8930:.1f} rho0; the jet's pressure up to {liner['p'][inJet].max() / 1e9:.0f} GPa. The "
-      f"tip's velocity comes from these over-compressed particles near the axis, so the PER band is not checked")
-print(f"tip velocity {head:.0f} m/s and the fastest jet particle {tip['fastest'][-1]:.0f} m/s against the PER band "
-      f"{low:.0f}-{high:.0f} m/s: reported")
-# measured (README.md), coarse: tip 5569 m/s over the last 5 us, fastest 6035 m/s, jet share
-# 4.3 %, dE/E0 +7.3e-5; limit on the energy 1.2x. The tip's advance is reported only: the
-# foremost particle of a broken jet changes as particles overtake. The checks guard the run (the
-# collapse, the energy), not the jet, whose state is wrong (the DEFECT line, README).
-LIMITS = {"energy": 8.8e-5}
+print(f"liner particles above 1.5 rho0: {compressed.sum()}, the densest at {liner['rho'].max() / 8930:.2f} rho0; "
+      f"the jet's pressure up to {liner['p'][inJet].max() / 1e9:.0f} GPa")
+wholeHead = np.mean(whole["velocity"][wholeLate])
+gap = position[-1] - whole["position"][-1]
+# measured (README.md), coarse: the coherent head at the foremost particle (140.7 mm), 5816 m/s
+# over the last 5 us; the densest liner particle 1.05 rho0; jet share 5.4 %; dE/E0 +1.05e-4,
+# limit 1.2x. The PER band is that of 1D open-faced Gurney collapse velocities, an upper bound
+# (no lateral release), hence the 10 % below it (and above) that the head may take.
+LIMITS = {"energy": 1.3e-4, "band": 0.1, "gap": 5e-3}
 checks = [(np.isfinite(formed) and formed < 15e-6, f"a jet tip exists from t = {1e6 * formed:.2f} us (before 15 us)"),
-          (0 < share < 3 * steady, f"the jet holds {100 * share:.1f} % of the liner (0 to 3 x the steady share)"),
+          (np.isfinite(gap) and abs(gap) < LIMITS["gap"],
+           f"the jet is whole: its coherent head {1e3 * gap:.1f} mm behind the foremost particle (fails beyond "
+           f"{1e3 * LIMITS['gap']:.0f} mm)"),
+          ((1 - LIMITS["band"]) * low < wholeHead < (1 + LIMITS["band"]) * high,
+           f"the head's velocity {wholeHead:.0f} m/s within the PER band {low:.0f}-{high:.0f} m/s widened by "
+           f"{100 * LIMITS['band']:.0f} %"),
+          (compressed.sum() == 0, f"no liner particle above 1.5 rho0 (the densest {liner['rho'].max() / 8930:.2f} rho0)"),
+          (0.5 * steady < share < 1.5 * steady,
+           f"the jet holds {100 * share:.1f} % of the liner (0.5 to 1.5 x the steady share)"),
           (abs(last["dE/E0"]) < LIMITS["energy"], f"total energy dE/E0 = {last['dE/E0']:+.2e} (fails beyond "
                                                   f"{LIMITS['energy']:.1e})")]
 sys.exit(report(checks))
