@@ -113,7 +113,9 @@
 ///   the liner's inner surface, its own pressure pushing it on towards the axis, reached 3 to
 ///   11 rho0 and the Mie-Gruneisen cap (3.3 TPa); with `interpolated` (and a variable h, which
 ///   keeps the stretching jet's particles in contact) the densest stays below 1.4 rho0 and
-///   about 90 GPa, what the collapse can give.
+///   about 100 GPa, what the collapse can give. The energy equation keeps the exact work of the
+///   pair forces, whose hoop work is the local rate's: e and rho then differ by the difference,
+///   as with `velocityGradient corrected`.
 ///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
