@@ -66,7 +66,7 @@ const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Can
 /// which matters when the cores are shared.
 template <int D, class J>
 void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::NeighbourCandidate<D>>& sorted, Real skin,
-                    Index nOwned, std::vector<Index>& offsets, std::vector<Index>& neighbours,
+                    Index nOwned, std::vector<Index>& offsets, std::vector<NeighbourIndex>& neighbours,
                     std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart) {
     using Vector = typename Dim<D>::Vector;
     using Candidate = detail::NeighbourCandidate<D>;
@@ -158,6 +158,9 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
         throw Error(str() << "NeighbourList::build: nOwned = " << nOwned << " outside [0, " << n << "]");
     if (!(support > 0) || !std::isfinite(support))
         throw Error(str() << "NeighbourList::build: kernel support " << support << " must be positive and finite");
+    if (static_cast<std::uint64_t>(n) > std::numeric_limits<NeighbourIndex>::max())
+        throw Error(str() << "NeighbourList::build: " << n << " particles: the neighbour indices hold at most "
+                          << std::numeric_limits<NeighbourIndex>::max());
 
     Real hMax = 0;
     Index bad = n;
@@ -187,11 +190,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
 #pragma omp parallel for schedule(static) if (n >= parallelMinimum)
         for (Index k = 0; k < n; ++k) sorted_[k] = {x[order[k]], support * h[order[k]], order[k]};
 
-        if (static_cast<std::uint64_t>(n) <= std::numeric_limits<std::uint32_t>::max())
-            findNeighbours<D, std::uint32_t>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch32_,
-                                             listStart_);
-        else
-            findNeighbours<D, Index>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch64_, listStart_);
+        findNeighbours<D, NeighbourIndex>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch_, listStart_);
     }
     x0_.assign(x.begin(), x.end());
     h0_.assign(h.begin(), h.end());
@@ -220,8 +219,7 @@ template <int D>
 std::size_t NeighbourList<D>::scratchBytes() const {
     std::size_t bytes =
         sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) + listStart_.capacity() * sizeof(std::uint64_t);
-    for (const auto& b : scratch32_) bytes += b.capacity() * sizeof(std::uint32_t);
-    for (const auto& b : scratch64_) bytes += b.capacity() * sizeof(Index);
+    for (const auto& b : scratch_) bytes += b.capacity() * sizeof(NeighbourIndex);
     return bytes;
 }
 
@@ -229,8 +227,7 @@ template <int D>
 void NeighbourList<D>::releaseScratch() {
     std::vector<detail::NeighbourCandidate<D>>().swap(sorted_);
     std::vector<std::uint64_t>().swap(listStart_);
-    scratch32_.clear();
-    scratch64_.clear();
+    scratch_.clear();
     grid_.releaseScratch();
 }
 
@@ -241,7 +238,8 @@ double NeighbourList<D>::meanNeighbours() const {
 
 template <int D>
 std::size_t NeighbourList<D>::bytes() const {
-    return (offsets_.capacity() + neighbours_.capacity()) * sizeof(Index) + x0_.capacity() * sizeof(Vector) +
+    return offsets_.capacity() * sizeof(Index) + neighbours_.capacity() * sizeof(NeighbourIndex) +
+           x0_.capacity() * sizeof(Vector) +
            h0_.capacity() * sizeof(Real) + grid_.bytes() + scratchBytes();
 }
 

@@ -14,7 +14,7 @@
 ///   in parallel over occupied cells, the candidates of the 3^D adjacent cells are gathered once
 ///   per cell and merged into index order; each particle of the cell keeps those that pass a
 ///   branch-free distance test, so its list comes out sorted. Lists go to per-thread scratch
-///   (32-bit indices) and are copied into the CSR array after one prefix sum. The scratch is
+///   and are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
 ///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
 ///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
 ///   10^6 particles, cores otherwise idle): 0.23 s on one thread, 0.15 s on two when the
@@ -59,6 +59,10 @@ struct NeighbourCandidate {
 };
 }  // namespace detail
 
+/// A neighbour's index in the CSR lists: 32 bits, so a pair costs 4 bytes of list and of
+/// memory traffic in the pair loops (a build refuses more than 2^32 - 1 particles).
+using NeighbourIndex = std::uint32_t;
+
 template <int D>
 class NeighbourList {
 public:
@@ -84,7 +88,7 @@ public:
 
     /// CSR: neighbours of i are neighbours()[offsets()[i] .. offsets()[i+1]).
     const std::vector<Index>& offsets() const { return offsets_; }
-    const std::vector<Index>& neighbours() const { return neighbours_; }
+    const std::vector<NeighbourIndex>& neighbours() const { return neighbours_; }
     Index nOwned() const { return nOwned_; }
     Index nParticles() const { return static_cast<Index>(h0_.size()); }  ///< owned + ghosts at build
     double meanNeighbours() const;
@@ -118,15 +122,14 @@ private:
     bool built_ = false;
     std::size_t builds_ = 0;
     std::vector<Index> offsets_ = std::vector<Index>(1, 0);
-    std::vector<Index> neighbours_;
+    std::vector<NeighbourIndex> neighbours_;
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
     // Search scratch, kept between builds (freed by releaseScratch).
     std::vector<detail::NeighbourCandidate<D>> sorted_;            ///< particles in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
     CellGrid<D> grid_;
-    std::vector<ScratchBuffer<std::uint32_t>> scratch32_;  ///< per thread, when indices fit 32 bits
-    std::vector<ScratchBuffer<Index>> scratch64_;          ///< per thread, otherwise
+    std::vector<ScratchBuffer<NeighbourIndex>> scratch_;   ///< per thread
 };
 
 extern template class NeighbourList<1>;
@@ -145,7 +148,7 @@ template <int D, class Body>
 inline void forEachNeighbour(const NeighbourList<D>& list, Body&& body) {
     const Index n = list.nOwned();
     const Index* offsets = list.offsets().data();
-    const Index* neighbours = list.neighbours().data();
+    const NeighbourIndex* neighbours = list.neighbours().data();
 #pragma omp parallel for schedule(dynamic, 128) if (list.neighbours().size() >= std::size_t(parallelMinimum))
     for (Index i = 0; i < n; ++i)
         for (Index k = offsets[i]; k < offsets[i + 1]; ++k) body(i, neighbours[k]);

@@ -80,7 +80,7 @@ TYPED_TEST(NeighbourListTest, randomParticlesMatchBruteForceOnDenseAndHashedGrid
     const double mean = TestFixture::expectMatchesBruteForce(dense, x, h, n);
     EXPECT_GT(mean, 14);  // ~20 away from the walls
     EXPECT_LT(mean, 21);
-    EXPECT_GE(dense.bytes(), dense.neighbours().size() * sizeof(Index) + n * (sizeof(typename TestFixture::Vector)));
+    EXPECT_GE(dense.bytes(), dense.neighbours().size() * sizeof(NeighbourIndex) + n * (sizeof(typename TestFixture::Vector)));
 
     NeighbourList<D> hashed({.skinFraction = 0.1, .maxCellsPerParticle = 0});  // force the hash table
     hashed.build(x, h, TestFixture::support, n);
@@ -236,7 +236,7 @@ TYPED_TEST(NeighbourListTest, singleParticleCoincidentParticlesAndEmptyInput) {
     list.build({Vector::Constant(0.3), Vector::Constant(0.3), Vector::Constant(5)}, {0.1, 0.1, 0.1},
                TestFixture::support, 3);
     EXPECT_EQ(list.offsets(), (std::vector<Index>{0, 1, 2, 2}));
-    EXPECT_EQ(list.neighbours(), (std::vector<Index>{1, 0}));
+    EXPECT_EQ(list.neighbours(), (std::vector<NeighbourIndex>{1, 0}));
 
     list.build({}, {}, TestFixture::support, 0);
     EXPECT_EQ(list.offsets(), std::vector<Index>{0});
