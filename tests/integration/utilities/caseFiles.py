@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""File helpers shared by the integration tests (testUtilities, testReliability,
-testBadInputCatalogue): edit a case's file in place, read a file whole."""
+"""Helpers shared by the integration tests (testUtilities, testReliability,
+testBadInputCatalogue): edit a case's file in place, read a file whole, stop a running solver
+with a signal."""
+import subprocess
 
 
 def edit(path, old, new, count=-1):
@@ -17,3 +19,18 @@ def edit(path, old, new, count=-1):
 def read_bytes(path):
     with open(path, "rb") as f:
         return f.read()
+
+
+def stop_by_signal(command, sig, timeout):
+    """Run `command` (a solver), send it `sig` once it is in its time loop (its first "Time ="
+    line on stdout: a signal sent earlier could come before its handler is installed, as a fixed
+    sleep did in slow sanitized builds), and wait for its end: (return code, stdout, stderr)."""
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    read = []
+    for line in proc.stdout:
+        read.append(line)
+        if line.startswith("Time ="):
+            break
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=timeout)
+    return proc.returncode, "".join(read) + out, err

@@ -170,7 +170,7 @@ class ExactRestartWithAllPhysics(unittest.TestCase):
 
 class Interrupt(unittest.TestCase):
     def test_sigint_finishes_the_step_writes_the_time_and_exits_nonzero(self):
-        """Ctrl-C in a terminal (SIGTERM: testUtilities.py): the Sod tube stopped after 1.5 s."""
+        """Ctrl-C in a terminal (SIGTERM: testUtilities.py): the Sod tube stopped in its time loop."""
         tmp = tempfile.mkdtemp()
         try:
             case = copy_tutorial(tmp, "hydro/sodShockTube1D", "sod")
@@ -178,13 +178,9 @@ class Interrupt(unittest.TestCase):
             set_entry(control, "endTime", "100")
             set_entry(control, "writeInterval", "50")
             run("eraCaseSetup", case)
-            proc = subprocess.Popen([os.path.join(BIN, "sphSolve"), "-case", case], stdout=subprocess.PIPE,
-                                    stderr=subprocess.PIPE, text=True)
-            time.sleep(1.5)
-            proc.send_signal(signal.SIGINT)
-            out, err = proc.communicate(timeout=60)
-            print(f"--- SIGINT (exit {proc.returncode}) ---\n{err.strip()}\n")
-            self.assertEqual(proc.returncode, 1)
+            code, out, err = caseFiles.stop_by_signal([os.path.join(BIN, "sphSolve"), "-case", case], signal.SIGINT, 60)
+            print(f"--- SIGINT (exit {code}) ---\n{err.strip()}\n")
+            self.assertEqual(code, 1)
             self.assertIn(f"stopped by signal {int(signal.SIGINT)}", err)
             last = times(case)[-1]
             self.assertNotEqual(last, "0")

@@ -16,7 +16,7 @@ import time
 import unittest
 import xml.etree.ElementTree as ET
 
-from caseFiles import edit, read_bytes
+from caseFiles import edit, read_bytes, stop_by_signal
 
 BIN = os.environ["ERA_BUILD_BIN"]
 SOURCE = os.environ["ERA_SOURCE_DIR"]
@@ -209,13 +209,9 @@ class RunControl(unittest.TestCase):
         edit(case.controlDict, "writeInterval   0.1;", "writeInterval   500;")
         edit(case.controlDict, "deltaT          1e-3;", "deltaT          1e-4;")
         case.setup()
-        proc = subprocess.Popen([os.path.join(BIN, "sphSolve"), "-case", case.root], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
-        time.sleep(3)
-        proc.send_signal(signal.SIGTERM)
-        out, err = proc.communicate(timeout=120)
-        print(f"--- SIGTERM (exit {proc.returncode}) ---\n{err.strip()}\n")
-        self.assertEqual(proc.returncode, 1)
+        code, out, err = stop_by_signal([os.path.join(BIN, "sphSolve"), "-case", case.root], signal.SIGTERM, 120)
+        print(f"--- SIGTERM (exit {code}) ---\n{err.strip()}\n")
+        self.assertEqual(code, 1)
         self.assertIn("stopped by signal", err)
         times = case.times()
         self.assertGreater(len(times), 1)
