@@ -23,12 +23,12 @@ const char* hydro(const std::string& hoop) {
 
 constexpr Real dx = 1.0 / 16;
 
-/// A gas at rest in density and energy on an n_r x 16 lattice of r-z cells (r from r0, z periodic
-/// with period 1), moving with v = velocity(r): the rates of the continuity equation.
+/// A gas at rest in density and energy on an n_r x nz lattice of r-z cells (r from r0; with
+/// nz = 16 z is periodic with period 1), moving with v = velocity(r): the rates of the
+/// continuity equation.
 template <class Velocity>
-std::vector<Real> densityRates(const std::string& hoop, int nr, Real r0, Velocity velocity) {
-    const int nz = 16;
-    era::testing::HydroTestCase<2> c(hydro(hoop), "z { type periodic; origin (0 0 0); period (0 1 0); }",
+std::vector<Real> densityRates(const std::string& hoop, int nr, Real r0, Velocity velocity, int nz = 16) {
+    era::testing::HydroTestCase<2> c(hydro(hoop), nz == 16 ? "z { type periodic; origin (0 0 0); period (0 1 0); }" : "",
                                      "axisymmetric", static_cast<Index>(nr) * nz);
     auto& store = c.store;
     for (Index i = 0; i < store.size(); ++i) {
@@ -81,24 +81,12 @@ TEST(HoopRate, aFreeSurfaceSeesAShareOfEachRate) {
 
 // One ring alone, converging: no neighbours, so no in-plane divergence, and with the local rate
 // its density grows as 1/r without bound; the interpolant keeps only its self weight V_i W_ii.
-Real loneRingRate(const std::string& hoop, Real r) {
-    era::testing::HydroTestCase<2> alone(hydro(hoop), "", "axisymmetric", 1);
-    auto& store = alone.store;
-    store.vector("x")[0] = {r, 0.5};
-    store.vector("v")[0] = {-1, 0};
-    store.scalar("rho")[0] = 1;
-    store.scalar("e")[0] = 2.5;
-    store.scalar("h")[0] = 1.5 * dx;
-    store.scalar("m")[0] = 2 * std::numbers::pi * r * dx * dx;
-    alone.run({Stage::neighbours, Stage::density, Stage::equationOfState, Stage::forces});
-    return store.scalar("drhodt")[0];
-}
-
 TEST(HoopRate, aLoneRingIsCompressedAtItsSelfWeight) {
-    const Real r = 0.5;
+    const Real r0 = 0.5, r = r0 + 0.5 * dx;  // the ring's cell [r0, r0 + dx)
     const Real selfWeight = dx * dx * 7 / (4 * std::numbers::pi * std::pow(1.5 * dx, 2));  // V W(0), Wendland C2 in 2D
-    EXPECT_NEAR(loneRingRate("local", r), 1 / r, 1e-12);
-    EXPECT_NEAR(loneRingRate("interpolated", r), selfWeight / r, 1e-12);
+    const auto converging = [](Real) { return -1.0; };
+    EXPECT_NEAR(densityRates("local", 1, r0, converging, 1)[0], 1 / r, 1e-12);
+    EXPECT_NEAR(densityRates("interpolated", 1, r0, converging, 1)[0], selfWeight / r, 1e-12);
 }
 
 TEST(HoopRate, planarCaseRefusesIt) {
