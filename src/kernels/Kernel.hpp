@@ -59,7 +59,7 @@ public:
         const Real hInv = 1 / h;
         Real t;
         const Real* c = interval(r * hInv, t);
-        return power<D>(hInv) * (c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5])))));
+        return power<D>(hInv) * value(c, t);
     }
 
     /// dW/dr (<= 0, to the table accuracy).
@@ -77,12 +77,13 @@ public:
     /// The pair's mean (W(r, h_i) + W(r, h_j)) / 2, one table lookup when h_i == h_j.
     Real meanW(Real r, Real hi, Real hj) const { return hi == hj ? W(r, hi) : 0.5 * (W(r, hi) + W(r, hj)); }
     /// W and dW/dr at once.
-    void evaluate(Real r, Real h, Real& W, Real& dWdr) const {
-        const Real hInv = 1 / h;
+    void evaluate(Real r, Real h, Real& W, Real& dWdr) const { evaluateInverse(r, 1 / h, W, dWdr); }
+    /// W and dW/dr at once from hInv = 1/h (a pair loop divides once per particle, not per pair).
+    void evaluateInverse(Real r, Real hInv, Real& W, Real& dWdr) const {
         Real t;
         const Real* c = interval(r * hInv, t);
         const Real hInvD = power<D>(hInv);
-        W = hInvD * (c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5])))));
+        W = hInvD * value(c, t);
         dWdr = hInvD * hInv * invDq_ * derivative(c, t);
     }
 
@@ -121,8 +122,15 @@ private:
         return coefficients_ + 6 * i;
     }
 
+    /// The interval's quintic and its derivative in t, by Estrin's scheme: the pair loops wait
+    /// on this chain's latency, which Horner's rule makes twice as long.
+    static Real value(const Real* c, Real t) {
+        const Real t2 = t * t;
+        return (c[0] + t * c[1]) + t2 * ((c[2] + t * c[3]) + t2 * (c[4] + t * c[5]));
+    }
     static Real derivative(const Real* c, Real t) {
-        return c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * (5 * c[5]))));
+        const Real t2 = t * t;
+        return (c[1] + t * (2 * c[2])) + t2 * ((3 * c[3] + t * (4 * c[4])) + t2 * (5 * c[5]));
     }
 
     std::shared_ptr<const std::vector<Real>> table_;  ///< 6 (N + 1) coefficients, shared by copies

@@ -42,6 +42,7 @@
 #include "neighbours/CellGrid.hpp"
 #include "neighbours/ScratchBuffer.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -152,6 +153,34 @@ inline void forEachNeighbour(const NeighbourList<D>& list, Body&& body) {
 #pragma omp parallel for schedule(dynamic, 128) if (list.neighbours().size() >= std::size_t(parallelMinimum))
     for (Index i = 0; i < n; ++i)
         for (Index k = offsets[i]; k < offsets[i + 1]; ++k) body(i, neighbours[k]);
+}
+
+/// Particles per block of the pairs-once loops (visitPairsOnce): a function of the particle
+/// count alone, so that the order of every sum, and the results, do not depend on the thread
+/// count. Blocks of a few thousand spatially sorted particles keep the pairs across blocks,
+/// computed from each side, to about a tenth in 2D.
+template <int D>
+inline Index pairBlockSize(Index n) {
+    const Index preferred = D == 3 ? 16384 : 4096;
+    return std::clamp<Index>(n / 16, 256, preferred);
+}
+
+/// The pairs-once loop over particle i's list, for i in the block [blockBegin, blockEnd) of one
+/// thread (which then writes only to its block's particles): calls pair.template operator()<true>(j)
+/// for the neighbours j > i of the block, whose pair is computed once and acts on both, and
+/// operator()<false>(j) for the neighbours outside the block (ghosts among them), whose pair is
+/// computed from each side for its own particle; the block's neighbours j < i are skipped (their
+/// visit took the pair). A list is sorted by index, so the three are stretches of it.
+template <int D, class Pair>
+[[gnu::always_inline]] inline void visitPairsOnce(const NeighbourList<D>& list, Index i, Index blockBegin, Index blockEnd, Pair&& pair) {
+    const NeighbourIndex* first = list.neighbours().data() + list.offsets()[i];
+    const NeighbourIndex* last = list.neighbours().data() + list.offsets()[i + 1];
+    const NeighbourIndex* blockFirst = std::lower_bound(first, last, static_cast<NeighbourIndex>(blockBegin));
+    const NeighbourIndex* later = std::upper_bound(blockFirst, last, static_cast<NeighbourIndex>(i));
+    const NeighbourIndex* blockLast = std::lower_bound(later, last, static_cast<NeighbourIndex>(blockEnd));
+    for (const NeighbourIndex* k = first; k < blockFirst; ++k) pair.template operator()<false>(*k);
+    for (const NeighbourIndex* k = later; k < blockLast; ++k) pair.template operator()<true>(*k);
+    for (const NeighbourIndex* k = blockLast; k < last; ++k) pair.template operator()<false>(*k);
 }
 
 }  // namespace era

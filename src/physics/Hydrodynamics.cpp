@@ -117,6 +117,13 @@
 ///   pair forces, whose hoop work is the local rate's: e and rho then differ by the difference,
 ///   as with `velocityGradient corrected`.
 ///
+///   Pair loops: the planar momentum, energy and continuity sums (without `stressDivergence
+///   corrected`) and the summation density compute each pair once within blocks of spatially
+///   sorted particles and from each side across blocks (visitPairsOnce, pairForcesOnce): the same
+///   sums as the full-list loop of the other forms, in another order, the same whatever the
+///   thread count. Blocks go to threads in contiguous ranges (schedule static), as the other
+///   particle loops do, so that each core keeps working on the particles in its own cache.
+///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
 ///   {
@@ -559,18 +566,32 @@ private:
                              : nullptr;
         const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
         if (density_ == DensityPolicy::summation) {
-            // rho_i = sum_j m_j W_ij: the common case, without the policies' branches
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                const Real hi = h[i], reach2 = (support * hi) * (support * hi);
-                Real sum = m[i] * kernel.W0(hi);
-                for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-                    const Index j = neighbours[k];
-                    const Real r2 = (x[i] - x[j]).squaredNorm();
-                    if (r2 >= reach2) continue;
-                    sum += m[j] * kernel.W(std::sqrt(r2), hi);
+            // rho_i = sum_j m_j W(r_ij, h_i): the common case, without the policies' branches, each
+            // pair once (visitPairsOnce); one table lookup serves both sides where h_i = h_j
+            const Index blockSize = pairBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+            for (Index block = 0; block < blocks; ++block) {
+                const Index begin = block * blockSize, end = std::min(n, begin + blockSize);
+                std::fill(rhoNew_.begin() + begin, rhoNew_.begin() + end, Real(0));
+                for (Index i = begin; i < end; ++i) {
+                    const Real hi = h[i], hInvI = 1 / hi, reach = support * hi;
+                    Real sum = m[i] * kernel.W0(hi);
+                    auto pair = [&]<bool Both>(Index j) __attribute__((always_inline, flatten)) {
+                        const Real r2 = (x[i] - x[j]).squaredNorm();
+                        const Real reachJ = Both ? std::max(reach, support * h[j]) : reach;
+                        if (r2 >= reachJ * reachJ) return;
+                        const Real r = std::sqrt(r2);
+                        Real w, dWdr;
+                        kernel.evaluateInverse(r, hInvI, w, dWdr);  // zero past i's support
+                        sum += m[j] * w;
+                        if constexpr (Both) {
+                            if (h[j] != hi) w = kernel.W(r, h[j]);
+                            rhoNew_[j] += m[i] * w;
+                        }
+                    };
+                    visitPairsOnce(list_, i, begin, end, pair);
+                    rhoNew_[i] += sum;
                 }
-                rhoNew_[i] = sum;
             }
             store.scalar("rho").swap(rhoNew_);
             updateSmoothingLength(store);
@@ -668,6 +689,9 @@ private:
         if (axisymmetric_) {
             if (solid_) pairForces<true, true>(store, x, v, h, m, rho, c, balsara);
             else pairForces<true, false>(store, x, v, h, m, rho, c, balsara);
+        } else if (!correctedDivergence_) {
+            if (solid_) pairForcesOnce<true>(store, x, v, h, m, rho, c, balsara);
+            else pairForcesOnce<false>(store, x, v, h, m, rho, c, balsara);
         } else {
             if (solid_) pairForces<false, true>(store, x, v, h, m, rho, c, balsara);
             else pairForces<false, false>(store, x, v, h, m, rho, c, balsara);
@@ -774,12 +798,12 @@ private:
                 moment.setZero();
                 if (R) exponentI = (*exponent)[set[i]];
             }
-            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-                const Index j = neighbours[k];
+            // the pair (i, j), inlined whole (flatten: the kernel and Eigen calls too)
+            auto pair = [&](Index j) __attribute__((always_inline, flatten)) {
                 const Vector xij = x[i] - x[j];
                 const Real r2 = xij.squaredNorm();
                 const Real reach = support * std::max(h[i], h[j]);
-                if (r2 >= reach * reach || r2 == 0) continue;
+                if (r2 >= reach * reach || r2 == 0) return;
                 const Real r = std::sqrt(r2);
                 const Real hij = 0.5 * (h[i] + h[j]);
                 const Real dWdr = kernel.meanDWdr(r, h[i], h[j]);
@@ -852,7 +876,8 @@ private:
                     gradV -= volume * vij * gradW.transpose();
                     if (correctedGradient_ && !correction) moment -= volume * xij * gradW.transpose();
                 }
-            }
+            };
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) pair(neighbours[k]);
             [[maybe_unused]] const Real hoop = RZ ? hoopStrainRate(i, x, v, h, mu, rho, kernel, hoopSum) : 0;
             if constexpr (Solid) {
                 if (correction) {
@@ -879,6 +904,180 @@ private:
             dedt[i] += dei;
             if (drhodt && !(summed && summed[i] == 0)) drhodt[i] += rho[i] * drhoi;
             vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMax);
+        }
+    }
+
+    /// The planar momentum, energy and continuity sums (pairForces' planar forms, without the
+    /// `stressDivergence corrected` gradients) with each pair computed once where that is free
+    /// of write conflicts. The particles, in the spatial order of the last re-sort, are cut into
+    /// blocks of pairBlockSize; one thread takes a block and writes only to its particles. A
+    /// pair within a block is computed once and acts on both (Newton's third law: equal and
+    /// opposite forces, each side's share of the work); a pair across blocks, or with a ghost,
+    /// is computed from each side for its own particle. Each list is sorted by index, so the
+    /// block's later particles are one stretch of it. A particle's sums are complete after its
+    /// own visit (every lower-index particle of its block has been visited), and it is finished
+    /// there (stress rate, signal speed). The received shares of j accumulate in dvdt and dedt,
+    /// the continuity and signal-speed sums in pairSums_, the velocity gradient in dSdt (which the
+    /// stress rate then overwrites). The same sums as pairForces, in another order.
+    template <bool Solid>
+    void pairForcesOnce(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
+                        const std::vector<Real>& h, const std::vector<Real>& m, const std::vector<Real>& rho,
+                        const std::vector<Real>& c, const Real* balsara) {
+        using Tensor = typename Dim<D>::Tensor;
+        const Index n = store.size();
+        const auto& p = withGhosts(store.scalar("p"), pAll_, n);
+        Vector* a = store.vector("dvdt").data();
+        Real* dedt = store.scalar("dedt").data();
+        Real* vsig = store.scalar("vsig").data();
+        Real* drhodt = evolvesDensity() ? store.scalar("drhodt").data() : nullptr;
+        const Real* summed = density_ == DensityPolicy::hybridSummation ? store.scalar("densitySwitch").data() : nullptr;
+        const auto& set = setIndex(store);
+        const Real support = kernel_.support();
+        const Tensor* S = nullptr;
+        const Tensor* R = nullptr;
+        const Real* wRef = nullptr;
+        Tensor* dSdt = nullptr;
+        Real* epsDot = nullptr;
+        const Real* exponent = nullptr;
+        Tensor* moment = nullptr;  // `velocityGradient corrected`: the received kernel moments
+        if constexpr (Solid) {
+            S = withGhostTensors(store.tensor("S"), SAll_, n).data();
+            dSdt = store.tensor("dSdt").data();
+            epsDot = store.scalar("epsDot").data();
+            if (solid_->artificialStress()) {
+                R = withGhostTensors(store.tensor("artificialStress"), RAll_, n).data();
+                solid_->referenceKernel(store, m, kernel_, wRefOwned_);
+                wRef = withGhosts(wRefOwned_, wRefAll_, n).data();
+                exponent = solid_->artificialStressExponent().data();
+            }
+            if (correctedGradient_) {
+                momentSums_.resize(n);
+                moment = momentSums_.data();
+            }
+        }
+        pairSums_.resize(n);
+        PairSums* received = pairSums_.data();
+        const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
+        const bool compatible = compatibleEnergy_, interfaceForm = interfaceForm_;
+        const Index blockSize = pairBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
+
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+        for (Index block = 0; block < blocks; ++block) {
+            const Index begin = block * blockSize, end = std::min(n, begin + blockSize);
+            for (Index i = begin; i < end; ++i) {
+                received[i] = PairSums{};
+                if constexpr (Solid) {
+                    dSdt[i].setZero();
+                    if (moment) moment[i].setZero();
+                }
+            }
+            for (Index i = begin; i < end; ++i) {
+                // per particle, so that a pair divides only by r, rho_j and the means of its
+                // viscosity and artificial stress (the divider's throughput bounded the loop)
+                const Real invRhoI = 1 / rho[i], hInvI = 1 / h[i];
+                const Real pi = p[i] * invRhoI * invRhoI, volumeI = m[i] * invRhoI;
+                const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
+                Vector ai = Vector::Zero();
+                Real dei = 0, drhoi = 0, muMaxI = 0;
+                [[maybe_unused]] Tensor Ti, gradVi, momentI;
+                [[maybe_unused]] Real exponentI = 0;
+                if constexpr (Solid) {
+                    Ti = S[i] * (invRhoI * invRhoI);
+                    gradVi.setZero();
+                    momentI.setZero();
+                    if (R) exponentI = exponent[set[i]];
+                }
+                // the pair (i, j): i's share always, j's too when Both (j in i's block, j > i)
+                auto pair = [&]<bool Both>(Index j) __attribute__((always_inline, flatten)) {
+                    const Vector xij = x[i] - x[j];
+                    const Real r2 = xij.squaredNorm();
+                    const Real reach = support * std::max(h[i], h[j]);
+                    if (r2 >= reach * reach || r2 == 0) return;
+                    const Real r = std::sqrt(r2);
+                    // the pair means (W(h_i) + W(h_j))/2 and (dW/dr(h_i) + dW/dr(h_j))/2
+                    Real w, dWdr;
+                    kernel.evaluateInverse(r, hInvI, w, dWdr);
+                    if (h[j] != h[i]) {
+                        Real wj, dWdrj;
+                        kernel.evaluate(r, h[j], wj, dWdrj);
+                        w = 0.5 * (w + wj);
+                        dWdr = 0.5 * (dWdr + dWdrj);
+                    }
+                    const Vector gradW = (dWdr / r) * xij;
+                    const Vector vij = v[i] - v[j];
+                    const Real vdotx = vij.dot(xij);
+                    const Real invRhoJ = 1 / rho[j], volumeJ = m[j] * invRhoJ;
+                    Real Pi = 0, muPair = 0;
+                    if (vdotx < 0) {
+                        // Monaghan & Gingold (1983), as viscosity(): one division for mu_ij and 1/rho_ij
+                        const Real hij = 0.5 * (h[i] + h[j]);
+                        const Real distance = r2 + 0.01 * hij * hij, rhoSum = rho[i] + rho[j];
+                        const Real inverse = 1 / (distance * rhoSum);
+                        const Real muij = hij * vdotx * rhoSum * inverse;
+                        const Real alpha = 0.5 * (alphaI + alpha_[set[j]]), beta = 0.5 * (betaI + beta_[set[j]]);
+                        Pi = (-alpha * 0.5 * (c[i] + c[j]) * muij + beta * muij * muij) * 2 * distance * inverse;
+                        if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
+                        muPair = -muij;
+                    }
+                    const Real termI = interfaceForm ? p[i] * invRhoI * invRhoJ : pi;
+                    const Real termJ = interfaceForm ? p[j] * invRhoI * invRhoJ : p[j] * invRhoJ * invRhoJ;
+                    const Real work = vij.dot(gradW);
+                    const Vector pressure = (termI + termJ + Pi) * gradW;
+                    ai -= m[j] * pressure;
+                    dei += m[j] * (compatible ? termI + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
+                    drhoi += volumeJ * work;
+                    muMaxI = std::max(muMaxI, muPair);
+                    if constexpr (Both) {
+                        a[j] += m[i] * pressure;
+                        dedt[j] += m[i] * (compatible ? termJ + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
+                        received[j].drho += volumeI * work;
+                        received[j].muMax = std::max(received[j].muMax, muPair);
+                    }
+                    if constexpr (Solid) {
+                        Tensor ownI = Ti, ownJ = S[j] * (invRhoJ * invRhoJ);
+                        const Real exponentIJ = R ? std::max(exponentI, exponent[set[j]]) : 0;
+                        if (exponentIJ > 0) {
+                            const Real fn = powerOf(w / (0.5 * (wRef[i] + wRef[j])), exponentIJ);
+                            ownI += fn * R[i];
+                            ownJ += fn * R[j];
+                        }
+                        const Vector forceI = ownI * gradW, forceJ = ownJ * gradW;
+                        const Vector force = forceI + forceJ;
+                        ai += m[j] * force;
+                        dei -= m[j] * (compatible ? vij.dot(forceI) : 0.5 * vij.dot(force));
+                        const Tensor velocityTerm = vij * gradW.transpose();
+                        gradVi -= volumeJ * velocityTerm;
+                        if (moment) momentI -= volumeJ * xij * gradW.transpose();
+                        if constexpr (Both) {
+                            // on j: grad_j W_ji = -gradW and v_ji = -v_ij, so the signs of the
+                            // force flip and those of the work and the gradients' terms do not
+                            a[j] -= m[i] * force;
+                            dedt[j] -= m[i] * (compatible ? vij.dot(forceJ) : 0.5 * vij.dot(force));
+                            dSdt[j] -= volumeI * velocityTerm;
+                            if (moment) moment[j] -= volumeI * xij * gradW.transpose();
+                        }
+                    }
+                };
+                visitPairsOnce(list_, i, begin, end, pair);
+                // every share of i is in: finish it
+                a[i] += ai;
+                dedt[i] += dei;
+                drhoi += received[i].drho;
+                muMaxI = std::max(muMaxI, received[i].muMax);
+                if constexpr (Solid) {
+                    Tensor gradV = gradVi + dSdt[i];
+                    if (moment) {
+                        momentI += moment[i];
+                        if (std::abs(momentI.determinant()) > 0.25) {
+                            gradV = gradV * momentI.inverse();
+                            drhoi = -gradV.trace();  // continuity with the same divergence
+                        }
+                    }
+                    solid_->rates(i, gradV, 0, S[i], dSdt[i], epsDot[i]);
+                }
+                if (drhodt && !(summed && summed[i] == 0)) drhodt[i] += rho[i] * drhoi;
+                vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMaxI);
+            }
         }
     }
 
@@ -1170,6 +1369,13 @@ private:
     std::vector<Real> alpha_, beta_;
     std::vector<int> setOwned_, setAll_;
     std::vector<Real> rhoNew_;
+    /// pairForcesOnce: the shares a particle receives from the lower-index particles of its block
+    struct PairSums {
+        Real drho = 0;   ///< sum_j V_j v_ij . grad_i W_ij
+        Real muMax = 0;  ///< max_j -mu_ij, for the signal speed
+    };
+    std::vector<PairSums> pairSums_;
+    std::vector<typename Dim<D>::Tensor> momentSums_;
     // fields with ghosts, refreshed by each stage that reads them
     std::vector<Vector> xAll_, vAll_;
     std::vector<Real> hAll_, mAll_, muOwned_, mu_, rhoAll_, pAll_, cAll_, balsaraAll_;
