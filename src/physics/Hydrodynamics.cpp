@@ -119,8 +119,8 @@
 ///
 ///   Pair loops: the planar momentum, energy and continuity sums (without `stressDivergence
 ///   corrected`) and the summation density compute each pair once within blocks of spatially
-///   sorted particles and from each side across blocks (visitPairsOnce, pairForcesOnce): the same
-///   sums as the full-list loop of the other forms, in another order, the same whatever the
+///   sorted particles and from each side across blocks (visitPairsOnce, pairForces): the same
+///   sums as a loop over full lists, in another order, the same whatever the
 ///   thread count. Blocks go to threads in contiguous ranges (schedule static), as the other
 ///   particle loops do, so that each core keeps working on the particles in its own cache.
 ///
@@ -408,7 +408,7 @@ public:
         }
         return str() << "Neighbours: mean " << static_cast<double>(within) / n << " within the support ("
                      << static_cast<double>(offsets[n] - offsets[0]) / n << " in the list with its skin), largest "
-                     << largest;
+                     << largest << "; the list built " << list_.builds() << " times";
     }
 
     std::string describeDeltaTLimit(const ParticleStore<D>& store) const override {
@@ -569,7 +569,7 @@ private:
             // rho_i = sum_j m_j W(r_ij, h_i): the common case, without the policies' branches, each
             // pair once (visitPairsOnce); one table lookup serves both sides where h_i = h_j
             const Index blockSize = pairBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
-#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+#pragma omp parallel for schedule(static)
             for (Index block = 0; block < blocks; ++block) {
                 const Index begin = block * blockSize, end = std::min(n, begin + blockSize);
                 std::fill(rhoNew_.begin() + begin, rhoNew_.begin() + end, Real(0));
@@ -689,9 +689,6 @@ private:
         if (axisymmetric_) {
             if (solid_) pairForces<true, true>(store, x, v, h, m, rho, c, balsara);
             else pairForces<true, false>(store, x, v, h, m, rho, c, balsara);
-        } else if (!correctedDivergence_) {
-            if (solid_) pairForcesOnce<true>(store, x, v, h, m, rho, c, balsara);
-            else pairForcesOnce<false>(store, x, v, h, m, rho, c, balsara);
         } else {
             if (solid_) pairForces<false, true>(store, x, v, h, m, rho, c, balsara);
             else pairForces<false, false>(store, x, v, h, m, rho, c, balsara);
@@ -743,31 +740,43 @@ private:
     /// gives up exactly its work: with the d_ij term, which carries (sigma v)_r/(rho r) to leading
     /// order, the internal energy gains the hoop work sigma_thth v_r/(rho r), and the total
     /// energy is conserved as in planar geometry.
+    ///
+    /// Each pair is computed once where that is free of write conflicts. The particles, in the
+    /// spatial order of the last re-sort, are cut into blocks (pairBlockSize); one thread takes a
+    /// block and writes only to its particles. A pair within a block is computed once and acts on
+    /// both (visitPairsOnce): equal and opposite pair forces, each side with its own weights and
+    /// its own share of the work, which is the full-list sum's term of j read with i and j
+    /// exchanged (grad_j W_ji = -grad_i W_ij and v_ji = -v_ij: the forces change sign, the work
+    /// and the gradients' terms do not). A pair across blocks, or with a ghost, is computed from
+    /// each side for its own particle. A particle's sums are complete after its own visit (every
+    /// lower-index particle of its block has been visited before), and it is finished there (the
+    /// stress rate, the hoop terms, the signal speed). The shares j receives accumulate in dvdt
+    /// and dedt, the continuity, signal-speed and hoop sums in pairSums_, the velocity gradient in
+    /// dSdt (which the stress rate then overwrites) and the kernel moment in momentSums_.
     template <bool RZ, bool Solid>
     void pairForces(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
                     const std::vector<Real>& h, const std::vector<Real>& mu, const std::vector<Real>& rho,
                     const std::vector<Real>& c, const Real* balsara) {
+        using Tensor = typename Dim<D>::Tensor;
         const Index n = store.size();
         const auto& p = withGhosts(store.scalar("p"), pAll_, n);
-        auto& a = store.vector("dvdt");
-        auto& dedt = store.scalar("dedt");
-        auto& vsig = store.scalar("vsig");
+        Vector* a = store.vector("dvdt").data();
+        Real* dedt = store.scalar("dedt").data();
+        Real* vsig = store.scalar("vsig").data();
         Real* drhodt = evolvesDensity() ? store.scalar("drhodt").data() : nullptr;
         // hybridSummation: a summed particle keeps its summed density through the step (no rate)
         const Real* summed = density_ == DensityPolicy::hybridSummation ? store.scalar("densitySwitch").data() : nullptr;
         const auto& set = setIndex(store);
-        const auto& offsets = list_.offsets();
-        const auto& neighbours = list_.neighbours();
         const Real support = kernel_.support();
-        const std::vector<Real>* ringMass = RZ ? &ringMasses(store, x, h, mu) : nullptr;
-        using Tensor = typename Dim<D>::Tensor;
+        const Real* ring = RZ ? ringMasses(store, x, h, mu).data() : nullptr;
         const Tensor* correction = correctedDivergence_ ? kernelCorrections(store, x, h, mu, rho).data() : nullptr;
         const Tensor* S = nullptr;
         const Tensor* R = nullptr;
         const Real* wRef = nullptr;
         Tensor* dSdt = nullptr;
         Real* epsDot = nullptr;
-        const std::vector<Real>* exponent = nullptr;
+        const Real* exponent = nullptr;
+        Tensor* moment = nullptr;  // `velocityGradient corrected` (without the corrected divergence)
         if constexpr (Solid) {
             S = withGhostTensors(store.tensor("S"), SAll_, n).data();
             dSdt = store.tensor("dSdt").data();
@@ -776,192 +785,27 @@ private:
                 R = withGhostTensors(store.tensor("artificialStress"), RAll_, n).data();
                 solid_->referenceKernel(store, mu, kernel_, wRefOwned_);
                 wRef = withGhosts(wRefOwned_, wRefAll_, n).data();
-                exponent = &solid_->artificialStressExponent();
-            }
-        }
-
-        const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            const Real pi = p[i] / (rho[i] * rho[i]);
-            const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
-            // r-z: 1/(2 pi r_i) turns a ring mass into i's areal weight: m_j mu_i / m_i = m_j / (2 pi r_i)
-            const Real toAreal = RZ ? 1 / (2 * std::numbers::pi * radius(x[i], h[i])) : 0;
-            Vector ai = Vector::Zero();
-            Real dei = 0, drhoi = 0, muMax = 0;
-            [[maybe_unused]] Real hoopSum = 0;  // r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
-            [[maybe_unused]] Tensor Ti, gradV, moment;
-            [[maybe_unused]] Real exponentI = 0;
-            if constexpr (Solid) {
-                Ti = S[i] / (rho[i] * rho[i]);
-                gradV.setZero();
-                moment.setZero();
-                if (R) exponentI = (*exponent)[set[i]];
-            }
-            // the pair (i, j), inlined whole (flatten: the kernel and Eigen calls too)
-            auto pair = [&](Index j) __attribute__((always_inline, flatten)) {
-                const Vector xij = x[i] - x[j];
-                const Real r2 = xij.squaredNorm();
-                const Real reach = support * std::max(h[i], h[j]);
-                if (r2 >= reach * reach || r2 == 0) return;
-                const Real r = std::sqrt(r2);
-                const Real hij = 0.5 * (h[i] + h[j]);
-                const Real dWdr = kernel.meanDWdr(r, h[i], h[j]);
-                const Vector gradW = (dWdr / r) * xij;
-                const Vector vij = v[i] - v[j];
-                const Real vdotx = vij.dot(xij);
-                Real Pi = 0;
-                if (vdotx < 0) {
-                    Pi = viscosity(i, j, r, hij, vdotx, c, rho, set, muMax);
-                    if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
-                }
-                // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
-                const Real termI = interfaceForm_ ? p[i] / (rho[i] * rho[j]) : pi;
-                const Real termJ = interfaceForm_ ? p[j] / (rho[i] * rho[j]) : p[j] / (rho[j] * rho[j]);
-                // c_ij / m_i: m_j (planar), (mu_j + m_j/(2 pi r_i))/2 (r-z)
-                const Real shared = RZ ? 0.5 * (mu[j] + (*ringMass)[j] * toAreal) : mu[j];
-                // r-z: the areal weight mu_j on the radial component, the shared one on the axial
-                // (equal and opposite: the axial momentum is conserved); planar: m_j on both
-                Vector weight = Vector::Constant(shared);
-                weight[0] = mu[j];
-                // d_ij / (4 m_i) times the pair's mean radial velocity, for the energy partition
-                const Real radialShare = RZ ? 0.25 * (mu[j] - (*ringMass)[j] * toAreal) * (v[i][0] + v[j][0]) : 0;
-                const Real work = vij.dot(gradW);
-                // `stressDivergence corrected`: each side's stress acts through its own corrected
-                // kernel gradient, gi = C_i grad W on i's, gj = C_j grad W on j's (kernelCorrections)
-                Vector gi = gradW, gj = gradW;
-                if (correction) {
-                    gi = correction[i] * gradW;
-                    gj = correction[j] * gradW;
-                    const Vector pressure = termI * gi + termJ * gj;
-                    if constexpr (RZ) ai -= weight.cwiseProduct(pressure) + shared * Pi * gradW;
-                    else ai -= mu[j] * pressure + shared * Pi * gradW;
-                    dei += shared * (compatibleEnergy_ ? termI * vij.dot(gi) + 0.5 * Pi * work
-                                                       : 0.5 * (vij.dot(pressure) + Pi * work));
-                    if constexpr (RZ) dei += radialShare * pressure[0];
-                } else {
-                    if constexpr (RZ) ai -= (termI + termJ) * weight.cwiseProduct(gradW) + shared * Pi * gradW;
-                    else ai -= (mu[j] * (termI + termJ) + shared * Pi) * gradW;  // planar: as always
-                    dei += shared * (compatibleEnergy_ ? termI + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
-                    if constexpr (RZ) dei += radialShare * (termI + termJ) * gradW[0];
-                }
-                drhoi += mu[j] / rho[j] * work;
-                if constexpr (RZ) {
-                    // a mirror image across the axis (r < 0, v_r reversed) has its source's v_r/r
-                    if (interpolatedHoop_)
-                        hoopSum += mu[j] / rho[j] * kernel.meanW(r, h[i], h[j]) * v[j][0] /
-                                   std::copysign(radius(x[j], h[j]), x[j][0]);
-                }
-                if constexpr (Solid) {
-                    Tensor own = Ti;
-                    Tensor other = S[j] / (rho[j] * rho[j]);
-                    Tensor stress = Ti + other;
-                    // the larger exponent of the pair's two materials (0 where neither has one)
-                    const Real exponentIJ = R ? std::max(exponentI, (*exponent)[set[j]]) : 0;
-                    if (exponentIJ > 0) {
-                        const Real f = kernel.meanW(r, h[i], h[j]) / (0.5 * (wRef[i] + wRef[j]));
-                        const Real fn = powerOf(f, exponentIJ);
-                        stress += fn * (R[i] + R[j]);
-                        own += fn * R[i];
-                        other += fn * R[j];
-                    }
-                    // the pressure's weights and energy partition (in r-z the split weights and the d_ij term)
-                    const Vector ownForce = own * gi;
-                    const Vector force = correction ? Vector(ownForce + other * gj) : Vector(stress * gradW);
-                    if constexpr (RZ) ai += weight.cwiseProduct(force);
-                    else ai += mu[j] * force;
-                    dei -= shared * (compatibleEnergy_ ? vij.dot(ownForce) : 0.5 * vij.dot(force));
-                    if constexpr (RZ) dei -= radialShare * force[0];
-                    const Real volume = mu[j] / rho[j];
-                    gradV -= volume * vij * gradW.transpose();
-                    if (correctedGradient_ && !correction) moment -= volume * xij * gradW.transpose();
-                }
-            };
-            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) pair(neighbours[k]);
-            [[maybe_unused]] const Real hoop = RZ ? hoopStrainRate(i, x, v, h, mu, rho, kernel, hoopSum) : 0;
-            if constexpr (Solid) {
-                if (correction) {
-                    gradV = gradV * correction[i].transpose();  // sum_j V_j (v_j - v_i) (C_i grad W)^T
-                    drhoi = -gradV.trace();
-                } else if (correctedGradient_ && std::abs(moment.determinant()) > 0.25) {
-                    gradV = gradV * moment.inverse();
-                    drhoi = -gradV.trace();  // continuity with the same divergence
-                }
-                solid_->rates(i, gradV, hoop, S[i], dSdt[i], epsDot[i]);
-                if constexpr (RZ && D == 2) {
-                    // the radial hoop term of div S, (S_rr - S_thth)/(rho r); the internal energy
-                    // gives up exactly its work, and with the d_ij partition above is left with the
-                    // hoop work sigma_thth v_r/(rho r). The axial one, S_rz/(rho r), is already in
-                    // the pair sum: the shared weight's (r_j - r_i)/(2 r_i) part brings it.
-                    const Real hoopStress = -S[i].trace();
-                    const Real hoopForce = (S[i](0, 0) - hoopStress) / (rho[i] * radius(x[i], h[i]));
-                    ai[0] += hoopForce;
-                    dei -= v[i][0] * hoopForce;
-                }
-            }
-            if constexpr (RZ) drhoi -= hoop;  // the hoop part of div v
-            a[i] += ai;
-            dedt[i] += dei;
-            if (drhodt && !(summed && summed[i] == 0)) drhodt[i] += rho[i] * drhoi;
-            vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMax);
-        }
-    }
-
-    /// The planar momentum, energy and continuity sums (pairForces' planar forms, without the
-    /// `stressDivergence corrected` gradients) with each pair computed once where that is free
-    /// of write conflicts. The particles, in the spatial order of the last re-sort, are cut into
-    /// blocks of pairBlockSize; one thread takes a block and writes only to its particles. A
-    /// pair within a block is computed once and acts on both (Newton's third law: equal and
-    /// opposite forces, each side's share of the work); a pair across blocks, or with a ghost,
-    /// is computed from each side for its own particle. Each list is sorted by index, so the
-    /// block's later particles are one stretch of it. A particle's sums are complete after its
-    /// own visit (every lower-index particle of its block has been visited), and it is finished
-    /// there (stress rate, signal speed). The received shares of j accumulate in dvdt and dedt,
-    /// the continuity and signal-speed sums in pairSums_, the velocity gradient in dSdt (which the
-    /// stress rate then overwrites). The same sums as pairForces, in another order.
-    template <bool Solid>
-    void pairForcesOnce(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
-                        const std::vector<Real>& h, const std::vector<Real>& m, const std::vector<Real>& rho,
-                        const std::vector<Real>& c, const Real* balsara) {
-        using Tensor = typename Dim<D>::Tensor;
-        const Index n = store.size();
-        const auto& p = withGhosts(store.scalar("p"), pAll_, n);
-        Vector* a = store.vector("dvdt").data();
-        Real* dedt = store.scalar("dedt").data();
-        Real* vsig = store.scalar("vsig").data();
-        Real* drhodt = evolvesDensity() ? store.scalar("drhodt").data() : nullptr;
-        const Real* summed = density_ == DensityPolicy::hybridSummation ? store.scalar("densitySwitch").data() : nullptr;
-        const auto& set = setIndex(store);
-        const Real support = kernel_.support();
-        const Tensor* S = nullptr;
-        const Tensor* R = nullptr;
-        const Real* wRef = nullptr;
-        Tensor* dSdt = nullptr;
-        Real* epsDot = nullptr;
-        const Real* exponent = nullptr;
-        Tensor* moment = nullptr;  // `velocityGradient corrected`: the received kernel moments
-        if constexpr (Solid) {
-            S = withGhostTensors(store.tensor("S"), SAll_, n).data();
-            dSdt = store.tensor("dSdt").data();
-            epsDot = store.scalar("epsDot").data();
-            if (solid_->artificialStress()) {
-                R = withGhostTensors(store.tensor("artificialStress"), RAll_, n).data();
-                solid_->referenceKernel(store, m, kernel_, wRefOwned_);
-                wRef = withGhosts(wRefOwned_, wRefAll_, n).data();
                 exponent = solid_->artificialStressExponent().data();
             }
-            if (correctedGradient_) {
+            if (correctedGradient_ && !correction) {
                 momentSums_.resize(n);
                 moment = momentSums_.data();
             }
         }
+        // r-z: 1/(2 pi r_i) turns a ring mass into i's areal weight: m_j mu_i / m_i = m_j / (2 pi r_i)
+        if constexpr (RZ) {
+            arealFactor_.resize(n);
+#pragma omp parallel for schedule(static)
+            for (Index i = 0; i < n; ++i) arealFactor_[i] = 1 / (2 * std::numbers::pi * radius(x[i], h[i]));
+        }
+        const Real* toAreal = RZ ? arealFactor_.data() : nullptr;
         pairSums_.resize(n);
         PairSums* received = pairSums_.data();
         const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
-        const bool compatible = compatibleEnergy_, interfaceForm = interfaceForm_;
+        const bool compatible = compatibleEnergy_, interfaceForm = interfaceForm_, interpolatedHoop = interpolatedHoop_;
         const Index blockSize = pairBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
 
-#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+#pragma omp parallel for schedule(static)
         for (Index block = 0; block < blocks; ++block) {
             const Index begin = block * blockSize, end = std::min(n, begin + blockSize);
             for (Index i = begin; i < end; ++i) {
@@ -975,10 +819,13 @@ private:
                 // per particle, so that a pair divides only by r, rho_j and the means of its
                 // viscosity and artificial stress (the divider's throughput bounded the loop)
                 const Real invRhoI = 1 / rho[i], hInvI = 1 / h[i];
-                const Real pi = p[i] * invRhoI * invRhoI, volumeI = m[i] * invRhoI;
+                const Real pi = p[i] * invRhoI * invRhoI, volumeI = mu[i] * invRhoI;
                 const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
+                // r-z, hoopRate interpolated: v_r/r of i as its neighbours see it
+                [[maybe_unused]] const Real hoopOfI = RZ ? v[i][0] / std::copysign(radius(x[i], h[i]), x[i][0]) : 0;
                 Vector ai = Vector::Zero();
                 Real dei = 0, drhoi = 0, muMaxI = 0;
+                [[maybe_unused]] Real hoopSum = 0;  // r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
                 [[maybe_unused]] Tensor Ti, gradVi, momentI;
                 [[maybe_unused]] Real exponentI = 0;
                 if constexpr (Solid) {
@@ -1006,7 +853,7 @@ private:
                     const Vector gradW = (dWdr / r) * xij;
                     const Vector vij = v[i] - v[j];
                     const Real vdotx = vij.dot(xij);
-                    const Real invRhoJ = 1 / rho[j], volumeJ = m[j] * invRhoJ;
+                    const Real invRhoJ = 1 / rho[j], volumeJ = mu[j] * invRhoJ;
                     Real Pi = 0, muPair = 0;
                     if (vdotx < 0) {
                         // Monaghan & Gingold (1983), as viscosity(): one division for mu_ij and 1/rho_ij
@@ -1019,40 +866,79 @@ private:
                         if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
                         muPair = -muij;
                     }
+                    // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
                     const Real termI = interfaceForm ? p[i] * invRhoI * invRhoJ : pi;
                     const Real termJ = interfaceForm ? p[j] * invRhoI * invRhoJ : p[j] * invRhoJ * invRhoJ;
+                    // c_ij / m_i: m_j (planar), (mu_j + m_j/(2 pi r_i))/2 (r-z); the weights of
+                    // i's force: the areal mu_j on the radial component, the shared one on the
+                    // axial (equal and opposite: the axial momentum is conserved); d_ij / (4 m_i)
+                    // times the pair's mean radial velocity, for the energy partition
+                    const Real sharedI = RZ ? 0.5 * (mu[j] + ring[j] * toAreal[i]) : mu[j];
+                    Vector weightI = Vector::Constant(sharedI);
+                    weightI[0] = mu[j];
+                    const Real radialVelocity = RZ ? v[i][0] + v[j][0] : 0;
+                    const Real radialShareI = RZ ? 0.25 * (mu[j] - ring[j] * toAreal[i]) * radialVelocity : 0;
                     const Real work = vij.dot(gradW);
-                    const Vector pressure = (termI + termJ + Pi) * gradW;
-                    ai -= m[j] * pressure;
-                    dei += m[j] * (compatible ? termI + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
+                    // `stressDivergence corrected`: each side's stress acts through its own corrected
+                    // kernel gradient, gi = C_i grad W on i's, gj = C_j grad W on j's (kernelCorrections)
+                    Vector gi = gradW, gj = gradW;
+                    if (correction) {
+                        gi = correction[i] * gradW;
+                        gj = correction[j] * gradW;
+                    }
+                    const Vector pressure = correction ? Vector(termI * gi + termJ * gj) : Vector((termI + termJ) * gradW);
+                    // the viscous force takes c_ij on both components
+                    if constexpr (RZ) ai -= weightI.cwiseProduct(pressure) + sharedI * Pi * gradW;
+                    else ai -= mu[j] * (pressure + Pi * gradW);
+                    const Real ownWorkI = correction ? termI * vij.dot(gi) : termI * work;
+                    dei += sharedI * (compatible ? ownWorkI + 0.5 * Pi * work : 0.5 * (vij.dot(pressure) + Pi * work));
+                    if constexpr (RZ) dei += radialShareI * pressure[0];
                     drhoi += volumeJ * work;
                     muMaxI = std::max(muMaxI, muPair);
+                    // a mirror image across the axis (r < 0, v_r reversed) has its source's v_r/r
+                    if (RZ && interpolatedHoop)
+                        hoopSum += volumeJ * w * v[j][0] / std::copysign(radius(x[j], h[j]), x[j][0]);
+                    [[maybe_unused]] Real sharedJ = 0, radialShareJ = 0;
+                    [[maybe_unused]] Vector weightJ;
                     if constexpr (Both) {
-                        a[j] += m[i] * pressure;
-                        dedt[j] += m[i] * (compatible ? termJ + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
+                        sharedJ = RZ ? 0.5 * (mu[i] + ring[i] * toAreal[j]) : mu[i];
+                        weightJ = Vector::Constant(sharedJ);
+                        weightJ[0] = mu[i];
+                        radialShareJ = RZ ? 0.25 * (mu[i] - ring[i] * toAreal[j]) * radialVelocity : 0;
+                        if constexpr (RZ) a[j] += weightJ.cwiseProduct(pressure) + sharedJ * Pi * gradW;
+                        else a[j] += mu[i] * (pressure + Pi * gradW);
+                        const Real ownWorkJ = correction ? termJ * vij.dot(gj) : termJ * work;
+                        dedt[j] += sharedJ * (compatible ? ownWorkJ + 0.5 * Pi * work
+                                                         : 0.5 * (vij.dot(pressure) + Pi * work));
+                        if constexpr (RZ) dedt[j] -= radialShareJ * pressure[0];
                         received[j].drho += volumeI * work;
                         received[j].muMax = std::max(received[j].muMax, muPair);
+                        if (RZ && interpolatedHoop) received[j].hoop += volumeI * w * hoopOfI;
                     }
                     if constexpr (Solid) {
                         Tensor ownI = Ti, ownJ = S[j] * (invRhoJ * invRhoJ);
+                        // the larger exponent of the pair's two materials (0 where neither has one)
                         const Real exponentIJ = R ? std::max(exponentI, exponent[set[j]]) : 0;
                         if (exponentIJ > 0) {
                             const Real fn = powerOf(w / (0.5 * (wRef[i] + wRef[j])), exponentIJ);
                             ownI += fn * R[i];
                             ownJ += fn * R[j];
                         }
-                        const Vector forceI = ownI * gradW, forceJ = ownJ * gradW;
+                        // the pressure's weights and energy partition (in r-z the split weights and the d_ij term)
+                        const Vector forceI = ownI * gi, forceJ = ownJ * gj;
                         const Vector force = forceI + forceJ;
-                        ai += m[j] * force;
-                        dei -= m[j] * (compatible ? vij.dot(forceI) : 0.5 * vij.dot(force));
+                        if constexpr (RZ) ai += weightI.cwiseProduct(force);
+                        else ai += mu[j] * force;
+                        dei -= sharedI * (compatible ? vij.dot(forceI) : 0.5 * vij.dot(force));
+                        if constexpr (RZ) dei -= radialShareI * force[0];
                         const Tensor velocityTerm = vij * gradW.transpose();
                         gradVi -= volumeJ * velocityTerm;
                         if (moment) momentI -= volumeJ * xij * gradW.transpose();
                         if constexpr (Both) {
-                            // on j: grad_j W_ji = -gradW and v_ji = -v_ij, so the signs of the
-                            // force flip and those of the work and the gradients' terms do not
-                            a[j] -= m[i] * force;
-                            dedt[j] -= m[i] * (compatible ? vij.dot(forceJ) : 0.5 * vij.dot(force));
+                            if constexpr (RZ) a[j] -= weightJ.cwiseProduct(force);
+                            else a[j] -= mu[i] * force;
+                            dedt[j] -= sharedJ * (compatible ? vij.dot(forceJ) : 0.5 * vij.dot(force));
+                            if constexpr (RZ) dedt[j] += radialShareJ * force[0];
                             dSdt[j] -= volumeI * velocityTerm;
                             if (moment) moment[j] -= volumeI * xij * gradW.transpose();
                         }
@@ -1060,21 +946,37 @@ private:
                 };
                 visitPairsOnce(list_, i, begin, end, pair);
                 // every share of i is in: finish it
-                a[i] += ai;
-                dedt[i] += dei;
                 drhoi += received[i].drho;
                 muMaxI = std::max(muMaxI, received[i].muMax);
+                [[maybe_unused]] const Real hoop =
+                    RZ ? hoopStrainRate(i, x, v, h, mu, rho, kernel, hoopSum + received[i].hoop) : 0;
                 if constexpr (Solid) {
                     Tensor gradV = gradVi + dSdt[i];
-                    if (moment) {
+                    if (correction) {
+                        gradV = gradV * correction[i].transpose();  // sum_j V_j (v_j - v_i) (C_i grad W)^T
+                        drhoi = -gradV.trace();
+                    } else if (moment) {
                         momentI += moment[i];
                         if (std::abs(momentI.determinant()) > 0.25) {
                             gradV = gradV * momentI.inverse();
                             drhoi = -gradV.trace();  // continuity with the same divergence
                         }
                     }
-                    solid_->rates(i, gradV, 0, S[i], dSdt[i], epsDot[i]);
+                    solid_->rates(i, gradV, hoop, S[i], dSdt[i], epsDot[i]);
+                    if constexpr (RZ && D == 2) {
+                        // the radial hoop term of div S, (S_rr - S_thth)/(rho r); the internal energy
+                        // gives up exactly its work, and with the d_ij partition above is left with the
+                        // hoop work sigma_thth v_r/(rho r). The axial one, S_rz/(rho r), is already in
+                        // the pair sum: the shared weight's (r_j - r_i)/(2 r_i) part brings it.
+                        const Real hoopStress = -S[i].trace();
+                        const Real hoopForce = (S[i](0, 0) - hoopStress) / (rho[i] * radius(x[i], h[i]));
+                        ai[0] += hoopForce;
+                        dei -= v[i][0] * hoopForce;
+                    }
                 }
+                if constexpr (RZ) drhoi -= hoop;  // the hoop part of div v
+                a[i] += ai;
+                dedt[i] += dei;
                 if (drhodt && !(summed && summed[i] == 0)) drhodt[i] += rho[i] * drhoi;
                 vsig[i] = c[i] + 1.2 * (alphaI * c[i] + betaI * muMaxI);
             }
@@ -1369,11 +1271,13 @@ private:
     std::vector<Real> alpha_, beta_;
     std::vector<int> setOwned_, setAll_;
     std::vector<Real> rhoNew_;
-    /// pairForcesOnce: the shares a particle receives from the lower-index particles of its block
+    /// pairForces: the shares a particle receives from the lower-index particles of its block
     struct PairSums {
         Real drho = 0;   ///< sum_j V_j v_ij . grad_i W_ij
         Real muMax = 0;  ///< max_j -mu_ij, for the signal speed
+        Real hoop = 0;   ///< r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
     };
+    std::vector<Real> arealFactor_;  ///< r-z: 1 / (2 pi r_i)
     std::vector<PairSums> pairSums_;
     std::vector<typename Dim<D>::Tensor> momentSums_;
     // fields with ghosts, refreshed by each stage that reads them

@@ -456,7 +456,10 @@ int Solver<D>::run() {
         ++steps;
 
         if (time_.writeTime()) write();
+        const auto sampling = std::chrono::steady_clock::now();
         functions_.step(store_, SampleTime{time_.value(), time_.index(), time_.writeTime()});
+        stageSeconds_["functionObjects"] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - sampling).count();
         if (printing) {
             if (const std::string removed = domain_.report(time_.name(), time_.index()); !removed.empty())
                 log_ << removed << "\n";
