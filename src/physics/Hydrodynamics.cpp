@@ -760,7 +760,8 @@ private:
     /// each side for its own particle. A particle's sums are complete after its own visit (every
     /// lower-index particle of its block has been visited before), and it is finished there (the
     /// stress rate, the hoop terms, the signal speed). The shares j receives accumulate in dvdt
-    /// and dedt, the continuity, signal-speed and hoop sums in pairSums_, the velocity gradient in
+    /// and dedt, the signal speed's max_j -mu_ij in vsig (which the signal speed then overwrites),
+    /// the continuity and hoop sums in continuitySums_ and hoopSums_, the velocity gradient in
     /// dSdt (which the stress rate then overwrites) and the kernel moment in momentSums_.
     template <bool RZ, bool Solid, bool Corrected>
     void pairForces(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
@@ -811,8 +812,8 @@ private:
         const Real* toAreal = RZ ? arealFactor_.data() : nullptr;
         if (RZ && interpolatedHoop_) hoopSums_.resize(n);
         Real* receivedHoop = RZ && interpolatedHoop_ ? hoopSums_.data() : nullptr;
-        pairSums_.resize(n);
-        PairSums* received = pairSums_.data();
+        if (drhodt) continuitySums_.resize(n);
+        Real* receivedDrho = drhodt ? continuitySums_.data() : nullptr;
         const Kernel<D> kernel = kernel_;  // a local copy: its table pointer stays in a register
         const bool compatible = compatibleEnergy_, interfaceForm = interfaceForm_, interpolatedHoop = interpolatedHoop_;
         const Index blockSize = pairBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
@@ -821,7 +822,8 @@ private:
         for (Index block = 0; block < blocks; ++block) {
             const Index begin = block * blockSize, end = std::min(n, begin + blockSize);
             for (Index i = begin; i < end; ++i) {
-                received[i] = PairSums{};
+                vsig[i] = 0;  // the received max_j -mu_ij until i is finished
+                if (receivedDrho) receivedDrho[i] = 0;
                 if (receivedHoop) receivedHoop[i] = 0;
                 if constexpr (Solid) {
                     dSdt[i].setZero();
@@ -935,8 +937,8 @@ private:
                         else
                             dedt[j] += sharedJ * (compatible ? termJ + 0.5 * Pi : 0.5 * (termI + termJ + Pi)) * work;
                         if constexpr (RZ) dedt[j] -= radialShareJ * pressure[0];
-                        received[j].drho += volumeI * work;
-                        received[j].muMax = std::max(received[j].muMax, muPair);
+                        if (receivedDrho) receivedDrho[j] += volumeI * work;
+                        vsig[j] = std::max(vsig[j], muPair);
                         if (RZ && interpolatedHoop) receivedHoop[j] += volumeI * w * hoopOfI;
                     }
                     if constexpr (Solid) {
@@ -970,8 +972,8 @@ private:
                 };
                 visitPairsOnce(list_, i, begin, end, pair);
                 // every share of i is in: finish it
-                drhoi += received[i].drho;
-                muMaxI = std::max(muMaxI, received[i].muMax);
+                if (receivedDrho) drhoi += receivedDrho[i];
+                muMaxI = std::max(muMaxI, vsig[i]);
                 [[maybe_unused]] const Real hoop =
                     RZ ? hoopStrainRate(i, x, v, h, mu, rho, kernel, hoopSum + (receivedHoop ? receivedHoop[i] : 0)) : 0;
                 if constexpr (Solid) {
@@ -1295,14 +1297,10 @@ private:
     std::vector<Real> alpha_, beta_;
     std::vector<int> setOwned_, setAll_;
     std::vector<Real> rhoNew_;
-    /// pairForces: the shares a particle receives from the lower-index particles of its block
-    struct PairSums {
-        Real drho = 0;   ///< sum_j V_j v_ij . grad_i W_ij
-        Real muMax = 0;  ///< max_j -mu_ij, for the signal speed
-    };
-    std::vector<Real> hoopSums_;     ///< r-z, hoopRate interpolated: the received sum_j V_j W_ij v_r,j / r_j
-    std::vector<Real> arealFactor_;  ///< r-z: 1 / (2 pi r_i)
-    std::vector<PairSums> pairSums_;
+    // pairForces: the shares a particle receives from the lower-index particles of its block
+    std::vector<Real> continuitySums_;  ///< sum_j V_j v_ij . grad_i W_ij (with a continuity rate)
+    std::vector<Real> hoopSums_;        ///< r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
+    std::vector<Real> arealFactor_;     ///< r-z: 1 / (2 pi r_i)
     std::vector<typename Dim<D>::Tensor> momentSums_;
     // fields with ghosts, refreshed by each stage that reads them
     std::vector<Vector> xAll_, vAll_;
