@@ -123,7 +123,7 @@ private:
     }
 
     /// The interval's quintic and its derivative in t, by Estrin's scheme: the pair loops wait
-    /// on this chain's latency, which Horner's rule makes twice as long.
+    /// on this chain's latency, three dependent multiply-adds after t^2 against Horner's five.
     static Real value(const Real* c, Real t) {
         const Real t2 = t * t;
         return (c[0] + t * c[1]) + t2 * ((c[2] + t * c[3]) + t2 * (c[4] + t * c[5]));

@@ -158,7 +158,8 @@ inline void forEachNeighbour(const NeighbourList<D>& list, Body&& body) {
 /// Particles per block of the pairs-once loops (visitPairsOnce): a function of the particle
 /// count alone, so that the order of every sum, and the results, do not depend on the thread
 /// count. Blocks of a few thousand spatially sorted particles keep the pairs across blocks,
-/// computed from each side, to about a tenth in 2D.
+/// computed from each side, to a block's perimeter (estimated at about a tenth of the pairs in
+/// 2D at 4096 particles a block: a Hilbert run of some 370 cells of 11 particles).
 template <int D>
 inline Index pairBlockSize(Index n) {
     const Index preferred = D == 3 ? 16384 : 4096;

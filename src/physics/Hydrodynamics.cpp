@@ -117,12 +117,12 @@
 ///   pair forces, whose hoop work is the local rate's: e and rho then differ by the difference,
 ///   as with `velocityGradient corrected`.
 ///
-///   Pair loops: the planar momentum, energy and continuity sums (without `stressDivergence
-///   corrected`) and the summation density compute each pair once within blocks of spatially
-///   sorted particles and from each side across blocks (visitPairsOnce, pairForces): the same
-///   sums as a loop over full lists, in another order, the same whatever the
-///   thread count. Blocks go to threads in contiguous ranges (schedule static), as the other
-///   particle loops do, so that each core keeps working on the particles in its own cache.
+///   Pair loops: the momentum, energy and continuity sums (every form: planar, r-z, corrected)
+///   and the summation density compute each pair once within blocks of spatially sorted
+///   particles and from each side across blocks (visitPairsOnce, pairForces): the same sums as
+///   a loop over full lists, in another order, the same whatever the thread count. Blocks go to
+///   threads in contiguous ranges (schedule static), as the other particle loops do, so that
+///   each core keeps working on the particles in its own cache (docs/performance.md).
 ///
 /// Usage (constant/sphProperties; materials in constant/materialProperties)
 ///   packages
@@ -696,6 +696,7 @@ private:
         }
     }
 
+    /// pairForces of the form, with the corrected divergence chosen at run time.
     template <bool RZ, bool Solid>
     void pairForcesOf(ParticleStore<D>& store, const std::vector<Vector>& x, const std::vector<Vector>& v,
                       const std::vector<Real>& h, const std::vector<Real>& mu, const std::vector<Real>& rho,
