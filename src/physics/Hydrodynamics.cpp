@@ -137,8 +137,7 @@
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
-///           skin             0.2;          // neighbour-list skin, fraction of the support radius
-///                                          //   (default 0.2 in 1D and 2D, 0.1 in 3D: docs/performance.md)
+///           skin             0.1;          // neighbour-list skin, fraction of the support radius
 ///           resortInterval   50;           // steps between spatial re-sorts (0: never)
 ///           neighbourGrowthLimit 20;       // stop when a neighbour count exceeds this x the largest
 ///                                          //   at the start (NeighbourWatch; a particle losing all
@@ -219,12 +218,7 @@ public:
             dict.getWordOrDefault("pressureGradient", {"standard", "interface"}, "standard") == "interface";
         balsara_ = dict.getSwitchOrDefault("balsara", false);
         typename NeighbourList<D>::Settings settings;
-        // The skin changes no result (the list keeps every pair within the support until it is
-        // rebuilt), only the cost: 0.2 halves the builds of a fast 2D scene (gas2D at 1e5: +14 %)
-        // for a few more listed pairs, which the pair loops leave at the distance test (none on a
-        // square lattice, which has no neighbour between 3.3 and 3.6 dx); in 3D the listed pairs
-        // grow with the cube of the cut-off, and the memory with them.
-        settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), D == 3 ? 0.1 : 0.2);
+        settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
         list_ = NeighbourList<D>(settings);
         resortInterval_ = dict.getOrDefault<long long>("resortInterval", 50);
         const Real growth = dict.getScalarOrDefault("neighbourGrowthLimit", Dimensions::none(), 20);
