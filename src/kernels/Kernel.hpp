@@ -78,6 +78,16 @@ public:
     Real meanW(Real r, Real hi, Real hj) const { return hi == hj ? W(r, hi) : 0.5 * (W(r, hi) + W(r, hj)); }
     /// W and dW/dr at once.
     void evaluate(Real r, Real h, Real& W, Real& dWdr) const { evaluateInverse(r, 1 / h, W, dWdr); }
+    /// The pair means (W(r, h_i) + W(r, h_j))/2 and (dW/dr(r, h_i) + dW/dr(r, h_j))/2 at once,
+    /// from hInvI = 1/h_i (divided once per particle i): one table lookup when h_i == h_j.
+    void evaluateMean(Real r, Real hInvI, Real hi, Real hj, Real& W, Real& dWdr) const {
+        evaluateInverse(r, hInvI, W, dWdr);
+        if (hj == hi) return;
+        Real Wj, dWdrj;
+        evaluate(r, hj, Wj, dWdrj);
+        W = 0.5 * (W + Wj);
+        dWdr = 0.5 * (dWdr + dWdrj);
+    }
     /// W and dW/dr at once from hInv = 1/h (a pair loop divides once per particle, not per pair).
     void evaluateInverse(Real r, Real hInv, Real& W, Real& dWdr) const {
         Real t;

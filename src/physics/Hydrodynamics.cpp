@@ -838,7 +838,8 @@ private:
                 const Real pi = p[i] * invRhoI * invRhoI, volumeI = mu[i] * invRhoI;
                 const Real alphaI = alpha_[set[i]], betaI = beta_[set[i]];
                 // r-z, hoopRate interpolated: v_r/r of i as its neighbours see it
-                [[maybe_unused]] const Real hoopOfI = RZ ? v[i][0] / std::copysign(radius(x[i], h[i]), x[i][0]) : 0;
+                [[maybe_unused]] const Real hoopOfI =
+                    RZ && interpolatedHoop ? v[i][0] / std::copysign(radius(x[i], h[i]), x[i][0]) : 0;
                 Vector ai = Vector::Zero();
                 Real dei = 0, drhoi = 0, muMaxI = 0;
                 [[maybe_unused]] Real hoopSum = 0;  // r-z, hoopRate interpolated: sum_j V_j W_ij v_r,j / r_j
@@ -857,30 +858,16 @@ private:
                     const Real reach = support * std::max(h[i], h[j]);
                     if (r2 >= reach * reach || r2 == 0) return;
                     const Real r = std::sqrt(r2);
-                    // the pair means (W(h_i) + W(h_j))/2 and (dW/dr(h_i) + dW/dr(h_j))/2
-                    Real w, dWdr;
-                    kernel.evaluateInverse(r, hInvI, w, dWdr);
-                    if (h[j] != h[i]) {
-                        Real wj, dWdrj;
-                        kernel.evaluate(r, h[j], wj, dWdrj);
-                        w = 0.5 * (w + wj);
-                        dWdr = 0.5 * (dWdr + dWdrj);
-                    }
+                    Real w, dWdr;  // the pair means of W and dW/dr
+                    kernel.evaluateMean(r, hInvI, h[i], h[j], w, dWdr);
                     const Vector gradW = (dWdr / r) * xij;
                     const Vector vij = v[i] - v[j];
                     const Real vdotx = vij.dot(xij);
                     const Real invRhoJ = 1 / rho[j], volumeJ = mu[j] * invRhoJ;
                     Real Pi = 0, muPair = 0;
                     if (vdotx < 0) {
-                        // Monaghan & Gingold (1983), as viscosity(): one division for mu_ij and 1/rho_ij
-                        const Real hij = 0.5 * (h[i] + h[j]);
-                        const Real distance = r2 + 0.01 * hij * hij, rhoSum = rho[i] + rho[j];
-                        const Real inverse = 1 / (distance * rhoSum);
-                        const Real muij = hij * vdotx * rhoSum * inverse;
-                        const Real alpha = 0.5 * (alphaI + alpha_[set[j]]), beta = 0.5 * (betaI + beta_[set[j]]);
-                        Pi = (-alpha * 0.5 * (c[i] + c[j]) * muij + beta * muij * muij) * 2 * distance * inverse;
+                        Pi = viscosity(i, j, r2, 0.5 * (h[i] + h[j]), vdotx, c.data(), rho.data(), set.data(), muPair);
                         if (balsara) Pi *= 0.5 * (balsara[i] + balsara[j]);
-                        muPair = -muij;
                     }
                     // pressure terms of i and j: p/rho^2 each (standard), or p/(rho_i rho_j) (interface)
                     const Real termI = interfaceForm ? p[i] * invRhoI * invRhoJ : pi;
@@ -1022,15 +1009,18 @@ private:
     }
 
     /// The Monaghan & Gingold (1983) viscosity Pi_ij of an approaching pair (v_ij . x_ij < 0) at
-    /// distance r (the class description), with the pair means of the materials' alpha and beta;
-    /// muMax takes the pair's -mu_ij for the signal speed.
-    Real viscosity(Index i, Index j, Real r, Real hij, Real vdotx, const std::vector<Real>& c,
-                   const std::vector<Real>& rho, const std::vector<int>& set, Real& muMax) const {
-        const Real muij = hij * vdotx / (r * r + 0.01 * hij * hij);
+    /// squared distance r2 (the class description), with the pair means of the materials' alpha
+    /// and beta; muMax takes the pair's -mu_ij for the signal speed. One division gives both mu_ij
+    /// and 1/rho_ij (the pair loops are bound by the divider's throughput).
+    Real viscosity(Index i, Index j, Real r2, Real hij, Real vdotx, const Real* c, const Real* rho,
+                   const int* set, Real& muMax) const {
+        const Real distance = r2 + 0.01 * hij * hij, rhoSum = rho[i] + rho[j];
+        const Real inverse = 1 / (distance * rhoSum);
+        const Real muij = hij * vdotx * rhoSum * inverse;
         const Real alpha = 0.5 * (alpha_[set[i]] + alpha_[set[j]]);
         const Real beta = 0.5 * (beta_[set[i]] + beta_[set[j]]);
         muMax = std::max(muMax, -muij);
-        return (-alpha * 0.5 * (c[i] + c[j]) * muij + beta * muij * muij) / (0.5 * (rho[i] + rho[j]));
+        return (-alpha * 0.5 * (c[i] + c[j]) * muij + beta * muij * muij) * 2 * distance * inverse;
     }
 
     /// M_i = sum_j (m_j/rho_j) (x_j - x_i) (grad_i W_ij)^T over the neighbours of i in `list`
@@ -1231,7 +1221,7 @@ private:
                 const Real hij = 0.5 * (h[i] + h[j]);
                 const Real vdotx = vij.dot(xij);
                 if (vdotx < 0 && r > 0 && r < support * std::max(h[i], h[j])) {
-                    const Real Pi = viscosity(i, j, r, hij, vdotx, c, rho, set, muMax);
+                    const Real Pi = viscosity(i, j, r * r, hij, vdotx, c.data(), rho.data(), set.data(), muMax);
                     const Vector gradW = (kernel_.meanDWdr(r, h[i], h[j]) / r) * xij;
                     ai -= m[j] * Pi * gradW;
                     dei += 0.5 * m[j] * Pi * vij.dot(gradW);

@@ -384,6 +384,37 @@ TYPED_TEST(NeighbourListTest, forEachNeighbourVisitsExactlyTheListedPairs) {
     for (Index i = nOwned; i < n; ++i) EXPECT_TRUE(visited[i].empty()) << "ghost " << i << " got a body call";
 }
 
+// The pairs-once loop of the hydrodynamics: over all blocks, every listed pair (i, j) of owned
+// particles is taken exactly once for i (once as i's visit of j, or as j's two-sided visit of i
+// when both are in one block and j < i), two-sided only within a block, and ghosts only one-sided.
+TYPED_TEST(NeighbourListTest, visitPairsOnceTakesEachListedPairOnceForEachSide) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(97 + D);
+    const Index n = 3000, nOwned = 2500;
+    const auto x = uniformPoints<D>(n, rng);
+    const std::vector<Real> h(n, TestFixture::hFor(20, n));
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, nOwned);
+    const Index blockSize = pairBlockSize<D>(nOwned);
+    ASSERT_GT(nOwned, 2 * blockSize) << "the test needs pairs across blocks";
+    std::vector<std::vector<Index>> taken(nOwned);  // the neighbours whose share i received
+    for (Index begin = 0; begin < nOwned; begin += blockSize) {
+        const Index end = std::min(nOwned, begin + blockSize);
+        for (Index i = begin; i < end; ++i)
+            visitPairsOnce(list, i, begin, end, [&]<bool Both>(Index j) {
+                taken[i].push_back(j);
+                if constexpr (Both) {
+                    ASSERT_TRUE(j > i && j < end) << "two-sided pair (" << i << ", " << j << ") outside its block";
+                    taken[j].push_back(i);
+                }
+            });
+    }
+    for (Index i = 0; i < nOwned; ++i) {
+        std::sort(taken[i].begin(), taken[i].end());
+        ASSERT_EQ(taken[i], listOf(list, i)) << "particle " << i;
+    }
+}
+
 TYPED_TEST(NeighbourListTest, badInputIsAnErrorNamingTheProblem) {
     constexpr int D = TestFixture::D;
     using Vector = typename TestFixture::Vector;
