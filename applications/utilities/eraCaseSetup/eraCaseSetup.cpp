@@ -3,6 +3,7 @@
 /// initial time directory 0/ (see caseSetup/ParticleGenerator.hpp for the dictionary).
 ///   eraCaseSetup [-case DIR] [-force] [-strict]
 
+#include "common/OpenMPThreads.hpp"
 #include "core/CommandLine.hpp"
 #include "core/Dictionary.hpp"
 #include "caseSetup/CaseRemap.hpp"
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     return era::runApplication("eraCaseSetup", [&] {
         era::CommandLine args("eraCaseSetup",
                               "Fill the bodies of system/caseSetupDict with particle lattices and write the initial "
-                              "fields to the time directory 0/.");
+                              "fields to the time directory 0/.\n\n" + era::threadHelp(false));
         args.addSwitch("force", "write 0/ even if the case already holds later time directories (results)");
         args.addTimeSelection();
         args.addFunctionObjectSwitch();
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
                 throw era::Error(std::string("-") + option + " is not meaningful for eraCaseSetup: it writes the initial "
                                  "time 0/ from system/caseSetupDict and runs no function objects");
         era::printHeader(std::cout, args);
+        std::cout << era::threadReport() << "\n\n";
 
         const era::CaseLayout layout(args.caseDir());
         era::DictionaryReadOptions read;

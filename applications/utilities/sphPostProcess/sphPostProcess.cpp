@@ -4,6 +4,7 @@
 /// NAME is an entry of controlDict/functions or a function-object type (`-func vtk`); without
 /// -func every function object of controlDict/functions runs.
 
+#include "common/OpenMPThreads.hpp"
 #include "core/CommandLine.hpp"
 #include "core/Dictionary.hpp"
 #include "io/CaseLayout.hpp"
@@ -46,13 +47,14 @@ int main(int argc, char** argv) {
     return era::runApplication("sphPostProcess", [&] {
         era::CommandLine args("sphPostProcess",
                               "Run function objects (probes, setAverage, vtk, ...) on the stored time directories of a "
-                              "case.");
+                              "case.\n\n" + era::threadHelp(false));
         args.addTimeSelection();
         args.addFunctionObjectSwitch();
         args.addOption("func", "NAME", "function object to run: an entry of controlDict/functions or a type", true);
         args.addSwitch("overwrite", "replace postProcessing/<name>/<startTime> output that already exists");
         args.parse(argc, argv);
         era::printHeader(std::cout, args);
+        std::cout << era::threadReport() << "\n\n";
 
         const era::CaseLayout layout(args.caseDir());
         era::DictionaryReadOptions read;
