@@ -89,10 +89,10 @@ std::string threadHelp(bool bySize) {
     std::string s = "Threads: OpenMP, OMP_NUM_THREADS of them when set, else one a core";
     if (bySize)
         s += ", but no more than one per " + std::to_string(particlesPerThread) +
-             " particles (a case of 2184 particles runs on one)";
-    s += ". A waiting thread sleeps (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set "
-         "(OMP_WAIT_POLICY=active spins: faster for small cases on an otherwise idle machine, much slower when "
-         "another process is busy). The log's 'Threads:' line gives the choice.";
+             " particles (a case of fewer than " + std::to_string(2 * particlesPerThread) + " runs on one)";
+    s += ". A waiting thread sleeps (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set: "
+         "libgomp's spinning is faster for small cases on an idle machine and many times slower when another "
+         "process keeps a core busy. The log's 'Threads:' line gives the choice.";
     return s;
 }
 

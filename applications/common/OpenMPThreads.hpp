@@ -17,9 +17,9 @@
 ///   libgomp's spinning and the log says so.
 ///
 ///   Count. OMP_NUM_THREADS when set; otherwise one thread a core (the OpenMP default), but
-///   sphSolve uses no more threads than one per `particlesPerThread` particles of the case: below
-///   that a second thread gains nothing on a quiet machine and loses on a busy one
-///   (docs/performance.md, "Threads").
+///   sphSolve uses no more threads than one per `particlesPerThread` particles of the case: with
+///   waiting threads that sleep, a second thread made smaller cases slower even on a quiet
+///   machine (README.md, "Threads", has the measurements).
 ///
 /// Usage
 ///   std::cout << era::chooseThreads(particles) << "\n";   // sphSolve, after reading the case
@@ -30,7 +30,7 @@
 namespace era {
 
 /// Below this many particles a thread, sphSolve uses fewer threads (when OMP_NUM_THREADS is unset).
-inline constexpr long long particlesPerThread = 5000;
+inline constexpr long long particlesPerThread = 1000;
 
 /// Set the thread count for a case of `particles` particles (unless OMP_NUM_THREADS is set) and
 /// return the log line that says which count and wait policy the run uses, and why.
