@@ -11,8 +11,10 @@
 #include "core/Error.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <system_error>
+#include <thread>
 
 namespace era {
 
@@ -62,11 +64,33 @@ void syncPath(const fs::path& p) {
     ::close(fd);
 }
 
+/// fsync every file under `dir`, then its directories and `dir`. The files are synced by
+/// `syncThreads` threads at once: an fsync mostly waits for the disk, and concurrent ones share
+/// the journal's commits (docs/performance.md, "Output", has the measured gain).
 void syncTree(const fs::path& dir) {
+    constexpr std::size_t syncThreads = 4;
     std::error_code ec;
+    std::vector<fs::path> files, directories;
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
-        if (it->is_regular_file(ec)) syncPath(it->path());
+         it.increment(ec)) {
+        if (it->is_regular_file(ec)) files.push_back(it->path());
+        else if (it->is_directory(ec)) directories.push_back(it->path());
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t k; (k = next++) < files.size();) syncPath(files[k]);
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t t = 1; t < std::min(syncThreads, files.size()); ++t) {
+        try {
+            threads.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;  // no thread to be had: this one syncs the rest
+        }
+    }
+    work();
+    for (std::thread& t : threads) t.join();
+    for (const fs::path& d : directories) syncPath(d);
     syncPath(dir);
 }
 }  // namespace

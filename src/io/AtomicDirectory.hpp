@@ -6,10 +6,10 @@
 ///   (and never destroys a complete one it replaces before the new one is complete).
 ///
 ///   Temporary names start with '.' and end with ".writing" (`.0.005.writing`); `CaseLayout`
-///   never lists them. `commit()` fsyncs the new files and directory, then renames it into place;
-///   an existing target is exchanged with it in one atomic step (renameat2 RENAME_EXCHANGE, Linux
-///   3.15+) and the old one, now under the temporary name, is removed. At no moment is the name
-///   missing or half-written.
+///   never lists them. `commit()` fsyncs the new files (four at a time) and directories, then
+///   renames it into place; an existing target is exchanged with it in one atomic step (renameat2
+///   RENAME_EXCHANGE, Linux 3.15+) and the old one, now under the temporary name, is removed. At
+///   no moment is the name missing or half-written.
 ///
 /// Usage
 ///   AtomicDirectory dir(caseDir / "0.005");

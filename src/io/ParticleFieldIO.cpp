@@ -5,13 +5,17 @@
 #include "io/FoamBinaryDecoder.hpp"
 #include "io/FoamListReader.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -106,20 +110,24 @@ void appendInteger(std::string& out, long long v) {
 // ---------------------------------------------------------------------------------------------
 
 /// A file written through a temporary name (`.<name>.writing`) in runs of about a megabyte, then
-/// renamed into place by `commit()`; the destructor removes an uncommitted temporary.
+/// renamed into place by `commit()`; the destructor removes an uncommitted temporary. `commit()`
+/// also starts the write-back of the file (sync_file_range, SYNC_FILE_RANGE_WRITE: it does not
+/// wait), so that the fsync of AtomicDirectory::commit finds the data already on its way to disk.
 class StreamedFile {
 public:
     explicit StreamedFile(const fs::path& file)
         : file_(file), temporary_(file.parent_path() / ("." + file.filename().string() + ".writing")) {
         std::error_code ec;
-        if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-        os_.open(temporary_, std::ios::binary | std::ios::trunc);
-        if (!os_) throw Error(str() << "cannot open \"" << temporary_.string() << "\" for writing");
-        buffer.reserve(flushSize + 1024);
+        if (file.has_parent_path() && !fs::is_directory(file.parent_path(), ec))
+            fs::create_directories(file.parent_path(), ec);
+        fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (fd_ < 0)
+            throw Error(str() << "cannot open \"" << temporary_.string() << "\" for writing: " << std::strerror(errno));
+        buffer.reserve(flushSize + (1 << 16));
     }
     ~StreamedFile() {
+        if (fd_ >= 0) ::close(fd_);
         if (committed_) return;
-        os_.close();
         std::error_code ec;
         fs::remove(temporary_, ec);
     }
@@ -133,8 +141,11 @@ public:
     }
     void commit() {
         flush();
-        os_.close();
-        if (!os_) throw Error(str() << "cannot write \"" << temporary_.string() << "\" (disk full?)");
+        ::sync_file_range(fd_, 0, 0, SYNC_FILE_RANGE_WRITE);  // a hint: its failure changes nothing
+        const int closed = ::close(fd_);
+        fd_ = -1;
+        if (closed != 0)
+            throw Error(str() << "cannot write \"" << temporary_.string() << "\": " << std::strerror(errno));
         std::error_code ec;
         fs::rename(temporary_, file_, ec);
         if (ec)
@@ -146,15 +157,27 @@ public:
 private:
     static constexpr std::size_t flushSize = 1 << 20;
     void flush() {
-        os_.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        const char* p = buffer.data();
+        std::size_t left = buffer.size();
+        while (left > 0) {
+            const ssize_t wrote = ::write(fd_, p, left);
+            if (wrote < 0 && errno == EINTR) continue;
+            if (wrote <= 0)
+                throw Error(str() << "cannot write \"" << temporary_.string() << "\": "
+                                  << (wrote < 0 ? std::strerror(errno) : "no space written (disk full?)"));
+            p += wrote;
+            left -= static_cast<std::size_t>(wrote);
+        }
         buffer.clear();
-        if (!os_) throw Error(str() << "cannot write \"" << temporary_.string() << "\" (disk full?)");
     }
     fs::path file_;
     fs::path temporary_;
-    std::ofstream os_;
+    int fd_ = -1;
     bool committed_ = false;
 };
+
+/// Values appended in runs of this many particles (a run of tensors is 576 KiB).
+constexpr Index binaryRun = 8192;
 
 /// Body of a real-valued list: `get(i, k)` returns component k (0 <= k < ncomp) of value i.
 template <class Get>
@@ -164,8 +187,17 @@ void writeRealBody(StreamedFile& f, Index n, int ncomp, bool binary, int precisi
     appendInteger(out, n);
     if (binary) {
         out += "\n(";
-        for (Index i = 0; i < n; ++i) {
-            for (int k = 0; k < ncomp; ++k) appendRaw<double>(out, get(i, k));
+        for (Index first = 0; first < n; first += binaryRun) {
+            const Index last = std::min(n, first + binaryRun);
+            const std::size_t at = out.size();
+            out.resize(at + static_cast<std::size_t>((last - first) * ncomp) * sizeof(double));
+            char* p = out.data() + at;
+            for (Index i = first; i < last; ++i)
+                for (int k = 0; k < ncomp; ++k, p += sizeof(double)) {
+                    double v = get(i, k);
+                    if constexpr (std::endian::native == std::endian::big) v = byteSwap(v);
+                    std::memcpy(p, &v, sizeof(double));
+                }
             f.maybeFlush();
         }
         out += ')';
@@ -572,11 +604,37 @@ void writeParticleFields(const fs::path& timeDir, const ParticleStore<D>& store,
     for (const FieldInfo& info : store.fields())
         if (info.write) written.push_back(&info);
 
+    // One file a set and field, written by as many threads as OpenMP has, the largest first; the
+    // error of the first failing file in set and field order is the one reported.
+    struct File {
+        const ParticleSet* set;
+        const FieldInfo* info;
+        Index bytes;
+    };
+    std::vector<File> files;
     for (const ParticleSet& set : store.sets()) {
-        const fs::path dir = particles / set.name;
-        for (const FieldInfo* info : written)
-            writeFieldFile(dir / info->name, store, *info, set, options, location + "/particles/" + set.name);
+        fs::create_directories(particles / set.name, ec);
+        if (ec)
+            throw Error(str() << "cannot create directory \"" << (particles / set.name).string() << "\": " << ec.message());
+        for (const FieldInfo* info : written) files.push_back({&set, info, set.size() * foamComponents(info->type)});
     }
+    std::vector<std::size_t> order(files.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return files[a].bytes > files[b].bytes; });
+    std::vector<std::exception_ptr> failures(files.size());
+    const auto count = static_cast<std::ptrdiff_t>(files.size());
+#pragma omp parallel for schedule(dynamic, 1) if (count > 1)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const File& file = files[order[static_cast<std::size_t>(k)]];
+        try {
+            writeFieldFile(particles / file.set->name / file.info->name, store, *file.info, *file.set, options,
+                           location + "/particles/" + file.set->name);
+        } catch (...) {
+            failures[order[static_cast<std::size_t>(k)]] = std::current_exception();
+        }
+    }
+    for (const std::exception_ptr& failure : failures)
+        if (failure) std::rethrow_exception(failure);
 
     Dictionary dict;
     dict.set("dimension", D);

@@ -28,6 +28,11 @@ namespace fs = std::filesystem;
 static_assert(std::is_same_v<ParticleStore<3>::Label, long>,
               "labels are handed to vtkLongArray without a copy; adapt VtkWriter if Label changes");
 
+const std::vector<std::string>& vtkCompressionNames() {
+    static const std::vector<std::string> names{"lz4", "zlib", "none"};
+    return names;
+}
+
 fs::path vtkSetFile(const fs::path& vtkDir, const std::string& setName, long index) {
     char digits[32];
     std::snprintf(digits, sizeof digits, "%06ld", index);
@@ -35,6 +40,9 @@ fs::path vtkSetFile(const fs::path& vtkDir, const std::string& setName, long ind
 }
 
 namespace {
+
+/// Sets larger than this are copied into VTK's padded arrays by the OpenMP threads.
+constexpr vtkIdType parallelCopy = 1 << 16;
 
 /// Collects the messages of VTK errors raised by the writer (instead of VTK printing them).
 void collectError(vtkObject*, unsigned long, void* clientData, void* callData) {
@@ -65,6 +73,7 @@ void writeVtkSet(const fs::path& file, const ParticleStore<D>& store, const Part
     {
         const auto& x = store.vector("x");
         double* p = coordinates->GetPointer(0);
+#pragma omp parallel for schedule(static) if (n > parallelCopy)
         for (vtkIdType i = 0; i < n; ++i) {
             const auto& xi = x[b + static_cast<std::size_t>(i)];
             for (int k = 0; k < 3; ++k) p[3 * i + k] = k < D ? xi[k] : 0.0;
@@ -81,6 +90,7 @@ void writeVtkSet(const fs::path& file, const ParticleStore<D>& store, const Part
     {
         vtkIdType* o = offsets->GetPointer(0);
         vtkIdType* c = connectivity->GetPointer(0);
+#pragma omp parallel for schedule(static) if (n > parallelCopy)
         for (vtkIdType i = 0; i < n; ++i) {
             o[i] = i;
             c[i] = i;
@@ -122,6 +132,7 @@ void writeVtkSet(const fs::path& file, const ParticleStore<D>& store, const Part
                 a->SetNumberOfTuples(n);
                 const auto& values = store.vector(info.name);
                 double* p = a->GetPointer(0);
+#pragma omp parallel for schedule(static) if (n > parallelCopy)
                 for (vtkIdType i = 0; i < n; ++i) {
                     const auto& v = values[b + static_cast<std::size_t>(i)];
                     for (int k = 0; k < 3; ++k) p[3 * i + k] = k < D ? v[k] : 0.0;
@@ -136,6 +147,7 @@ void writeVtkSet(const fs::path& file, const ParticleStore<D>& store, const Part
                 a->SetNumberOfTuples(n);
                 const auto& values = store.tensor(info.name);
                 double* p = a->GetPointer(0);
+#pragma omp parallel for schedule(static) if (n > parallelCopy)
                 for (vtkIdType i = 0; i < n; ++i) {
                     const auto& t = values[b + static_cast<std::size_t>(i)];
                     for (int r = 0; r < 3; ++r)
@@ -179,14 +191,20 @@ void writeVtkSet(const fs::path& file, const ParticleStore<D>& store, const Part
     } else {
         writer->SetDataModeToAppended();
         writer->SetEncodeAppendedData(false);
-        if (options.compress) {
-            writer->SetCompressorTypeToZLib();
-            writer->SetCompressionLevel(std::clamp(options.compressionLevel, 1, 9));
-            // VTK compresses block by block, allocating and freeing a buffer for each; with its
-            // default 32 KiB blocks glibc's heap trimming made 1e6 particles take ~7 s instead of ~1 s.
-            writer->SetBlockSize(std::size_t(1) << 18);
-        } else
-            writer->SetCompressorTypeToNone();
+        switch (options.compression) {
+            case VtkCompression::lz4:
+                writer->SetCompressorTypeToLZ4();
+                writer->SetCompressionLevel(9);  // LZ4's default acceleration 1 (VTK maps level 9 to it)
+                break;
+            case VtkCompression::zlib:
+                writer->SetCompressorTypeToZLib();
+                writer->SetCompressionLevel(1);  // zlib's fastest
+                break;
+            case VtkCompression::none: writer->SetCompressorTypeToNone(); break;
+        }
+        // VTK compresses block by block, allocating and freeing a buffer for each; with its
+        // default 32 KiB blocks glibc's heap trimming made 1e6 particles take ~7 s instead of ~1 s.
+        writer->SetBlockSize(std::size_t(1) << 18);
     }
     if (!writer->Write() || !vtkMessages.empty()) {
         fs::remove(temporary, ec);

@@ -4,8 +4,8 @@
 ///   ParaView output of particles with VTK's own XML writer (vtkXMLPolyDataWriter): one `.vtp`
 ///   per particle set and write time, holding the points, one vertex cell per particle, every
 ///   field with `write == true` as point data (vectors padded to 3 components, tensors as 9), and
-///   the time as `TimeValue` field data. Binary appended raw + zlib with UInt64 headers by
-///   default, ascii on request (case-workflow.md section 4). The position field `x` gives the
+///   the time as `TimeValue` field data. Binary appended raw, LZ4-compressed, with UInt64 headers
+///   by default; zlib, uncompressed, or ascii on request (case-workflow.md section 4). The position field `x` gives the
 ///   points and is not repeated as point data; labels are written as Int64.
 ///
 ///   Files: `VTK/<set>/<set>_<index>.vtp` with a zero-padded write index, and a `.pvd` collection
@@ -15,15 +15,21 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace era {
 
+/// How the appended binary data are compressed (vtkXMLWriter's compressors; ParaView and
+/// vtkXMLPolyDataReader read all three; docs/performance.md, "Output", has the measured costs).
+enum class VtkCompression { lz4, zlib, none };
+
+/// The keywords of VtkCompression, in its order: lz4, zlib, none.
+const std::vector<std::string>& vtkCompressionNames();
+
 struct VtkWriteOptions {
     bool ascii = false;
-    bool compress = true;  ///< zlib (ignored for ascii)
-    /// zlib level 1..9. 1 is about three times faster than VTK's default 5 on particle data, for
-    /// files a few per cent larger (1e6 2D particles: ~100 MB raw).
-    int compressionLevel = 1;
+    /// lz4 at its default acceleration (VTK level 9); zlib at level 1. Ignored for ascii.
+    VtkCompression compression = VtkCompression::lz4;
 };
 
 /// `vtkDir/<set>/<set>_<index>.vtp`, the index zero-padded to 6 digits (`plate/plate_000012.vtp`).

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <vector>
 
 namespace era {
 
@@ -37,6 +39,10 @@ VtkOutput<D>::VtkOutput(const std::string& name, const Dictionary& dict, const F
     : FunctionObject<D>(name, dict, context, "writeTime") {
     const std::string format = dict.getWordOrDefault("format", {"ascii", "binary"}, "binary");
     options_.ascii = format == "ascii";
+    const std::vector<std::string>& names = vtkCompressionNames();
+    const std::string compression = dict.getWordOrDefault("compression", names, names.front());
+    options_.compression =
+        static_cast<VtkCompression>(std::find(names.begin(), names.end(), compression) - names.begin());
 }
 
 template <int D>
@@ -89,11 +95,27 @@ void VtkOutput<D>::execute(const ParticleStore<D>& store, double time) {
     if (!pvd_) openCollection();
     const long long index = indexFor(time);
     const fs::path vtkDir = this->layout().vtk();
-    for (const ParticleSet& set : store.sets()) {
-        const std::string relative = fileName(set.name, index);
-        writeVtkSet<D>(vtkDir / relative, store, set, time, options_);
-        pvd_->add(time, set.name, fs::path(relative));
+    // One set a thread, the largest first (each writer compresses its file alone); a set left alone
+    // on its thread copies its arrays serially, a single set with every thread. The error of the
+    // first failing set in set order is the one reported.
+    const std::vector<ParticleSet>& sets = store.sets();
+    std::vector<std::size_t> order(sets.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sets[a].size() > sets[b].size(); });
+    std::vector<std::exception_ptr> failures(sets.size());
+    const auto count = static_cast<std::ptrdiff_t>(sets.size());
+#pragma omp parallel for schedule(dynamic, 1) if (count > 1)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const ParticleSet& set = sets[order[static_cast<std::size_t>(k)]];
+        try {
+            writeVtkSet<D>(vtkDir / fileName(set.name, index), store, set, time, options_);
+        } catch (...) {
+            failures[order[static_cast<std::size_t>(k)]] = std::current_exception();
+        }
     }
+    for (const std::exception_ptr& failure : failures)
+        if (failure) std::rethrow_exception(failure);
+    for (const ParticleSet& set : sets) pvd_->add(time, set.name, fs::path(fileName(set.name, index)));
     pvd_->write();
 }
 

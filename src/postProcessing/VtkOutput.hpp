@@ -15,6 +15,10 @@
 ///   In post-processing (sphPostProcess -func vtk) the `.pvd` is not truncated: entries of the
 ///   processed times are replaced and the others kept.
 ///
+///   The sets are written in parallel, one a thread. `compression` trades the write's time against
+///   the files' size (docs/performance.md, "Output": lz4 costs about what no compression costs,
+///   zlib several times more, for files a few tens of per cent smaller).
+///
 ///   sphSolve adds one `vtk` function object implicitly (named `vtk`) unless the case defines
 ///   one; `sphPostProcess -func vtk` runs it on stored times.
 ///
@@ -22,7 +26,8 @@
 ///   vtk
 ///   {
 ///       type            vtk;
-///       format          binary;        // binary (appended raw + zlib) | ascii; default binary
+///       format          binary;        // binary (appended raw) | ascii; default binary
+///       compression     lz4;           // of binary: lz4 | zlib | none; default lz4
 ///       writeControl    writeTime;     // default writeTime (with the time directories)
 ///   }
 

@@ -38,8 +38,8 @@ set_tests_properties(integration.utilities.commandLineAndBadInput PROPERTIES
                      LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)
 
 # Exact restart with all physics on, kill -9 in a write, diagnosed instabilities (~15 s); the
-# catalogue of bad input (~7 s)
-foreach(name reliability badInputCatalogue)
+# catalogue of bad input (~7 s); the thread choice in the log and the VTK compressions (~5 s)
+foreach(name reliability badInputCatalogue threadsAndOutput)
     string(SUBSTRING ${name} 0 1 first)
     string(TOUPPER ${first} first)
     string(SUBSTRING ${name} 1 -1 rest)

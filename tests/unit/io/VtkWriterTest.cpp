@@ -32,7 +32,7 @@ struct Range {
 };
 
 template <int D>
-void writeAndReadBack(bool ascii, bool compress) {
+void writeAndReadBack(bool ascii, VtkCompression compression) {
     ScratchDir scratch;
     auto store = era::test::makeStore<D>(9, 13, 3);
     store.addScalarField("work", Dimensions::none(), false);  // not for output
@@ -41,7 +41,7 @@ void writeAndReadBack(bool ascii, bool compress) {
     EXPECT_EQ(file, scratch / "VTK" / "plate" / "plate_000012.vtp");
     VtkWriteOptions options;
     options.ascii = ascii;
-    options.compress = compress;
+    options.compression = compression;
     writeVtkSet(file, store, set, 2.5e-5, options);
 
     ASSERT_TRUE(fs::exists(file));
@@ -57,7 +57,8 @@ void writeAndReadBack(bool ascii, bool compress) {
         EXPECT_EQ(text.find("AppendedData"), std::string::npos);
     } else {
         EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
-        EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos, compress);
+        EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos, compression == VtkCompression::zlib);
+        EXPECT_EQ(text.find("vtkLZ4DataCompressor") != std::string::npos, compression == VtkCompression::lz4);
     }
 
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -141,10 +142,18 @@ void writeAndReadBack(bool ascii, bool compress) {
 
 }  // namespace
 
-TEST(VtkWriter, appendedZlib2D) { writeAndReadBack<2>(false, true); }
-TEST(VtkWriter, appendedRaw3D) { writeAndReadBack<3>(false, false); }
-TEST(VtkWriter, ascii1D) { writeAndReadBack<1>(true, true); }
-TEST(VtkWriter, ascii3D) { writeAndReadBack<3>(true, false); }
+TEST(VtkWriter, appendedLz4_2D) { writeAndReadBack<2>(false, VtkCompression::lz4); }
+TEST(VtkWriter, appendedLz4_3D) { writeAndReadBack<3>(false, VtkCompression::lz4); }
+TEST(VtkWriter, appendedZlib2D) { writeAndReadBack<2>(false, VtkCompression::zlib); }
+TEST(VtkWriter, appendedRaw3D) { writeAndReadBack<3>(false, VtkCompression::none); }
+TEST(VtkWriter, ascii1D) { writeAndReadBack<1>(true, VtkCompression::zlib); }
+TEST(VtkWriter, ascii3D) { writeAndReadBack<3>(true, VtkCompression::none); }
+
+TEST(VtkWriter, compressionNamesFollowTheEnum) {
+    EXPECT_EQ(vtkCompressionNames(), (std::vector<std::string>{"lz4", "zlib", "none"}));
+    EXPECT_EQ(vtkCompressionNames()[static_cast<std::size_t>(VtkCompression::zlib)], "zlib");
+    EXPECT_EQ(VtkWriteOptions{}.compression, VtkCompression::lz4);
+}
 
 TEST(VtkWriter, emptySetAndErrors) {
     ScratchDir scratch;
@@ -173,12 +182,17 @@ TEST(VtkWriter, emptySetAndErrors) {
     EXPECT_THROW(writeVtkSet(scratch / "a.vtp", noPositions, noPositions.set("a"), 0.0), Error);
 }
 
-TEST(VtkWriter, manyCompressedBlocksReadBackExactly) {
+class VtkWriterBlocks : public ::testing::TestWithParam<VtkCompression> {};
+
+TEST_P(VtkWriterBlocks, manyCompressedBlocksReadBackExactly) {
     ScratchDir scratch;
-    auto store = era::test::makeStore<3>(1, 30000, 11);  // v: 720 kB, S: 2.2 MB, several zlib blocks each
+    // v: 720 kB, S: 2.2 MB, several compressed blocks each; 1e5 particles: the copies run in parallel
+    auto store = era::test::makeStore<3>(1, 100000, 11);
     const ParticleSet& set = store.set("plate");
     const fs::path file = scratch / "p.vtp";
-    writeVtkSet(file, store, set, 1.0);
+    VtkWriteOptions options;
+    options.compression = GetParam();
+    writeVtkSet(file, store, set, 1.0, options);
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName(file.c_str());
     reader->Update();
@@ -201,3 +215,7 @@ TEST(VtkWriter, manyCompressedBlocksReadBackExactly) {
     }
     EXPECT_EQ(mismatches, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(VtkWriter, VtkWriterBlocks,
+                         ::testing::Values(VtkCompression::lz4, VtkCompression::zlib, VtkCompression::none),
+                         [](const auto& info) { return vtkCompressionNames()[static_cast<std::size_t>(info.param)]; });
