@@ -9,7 +9,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "particles/ParticleStore.hpp"
-#include "physics/EvolvedFields.hpp"
+#include "particles/EvolvedFields.hpp"
 
 #include <functional>
 #include <memory>

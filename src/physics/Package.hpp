@@ -21,8 +21,9 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "particles/ParticleStore.hpp"
-#include "physics/EvolvedFields.hpp"
-#include "physics/Instability.hpp"
+#include "particles/EvolvedFields.hpp"
+#include "sph/PairContext.hpp"
+#include "sph/Instability.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -95,6 +96,15 @@ public:
     virtual std::string describeDeltaTLimit(const ParticleStore<D>& /*store*/) const { return {}; }
     /// After each step: a sign this package saw that the run has gone unstable (none by default).
     virtual std::optional<Instability> instability(const ParticleStore<D>& /*store*/) const { return std::nullopt; }
+    /// The pair context (neighbour list, ghosts, field views) the package keeps for the SPH sums,
+    /// which other packages' pair searches may use; none by default.
+    virtual const PairContext<D>* pairContext() const { return nullptr; }
+    /// After every package of the scene is built: a package may keep what it needs of the
+    /// others (the burn, the hydrodynamics' pair context); nothing by default.
+    virtual void connect(const std::vector<std::unique_ptr<Package>>& /*packages*/) {}
+    /// The models the package chose, for the log's list of packages (e.g. "density summation");
+    /// empty by default.
+    virtual std::string describe() const { return {}; }
     /// Lines for the end of the run's log (e.g. the neighbour counts); empty by default.
     virtual std::string runSummary(const ParticleStore<D>& /*store*/) const { return {}; }
 

@@ -81,6 +81,7 @@
 
 #include "materials/EquationOfState.hpp"
 #include "neighbours/NeighbourList.hpp"
+#include "sph/AxisRadius.hpp"
 #include "physics/DetonationPaths.hpp"
 #include "physics/Package.hpp"
 
@@ -222,6 +223,12 @@ public:
     }
 
     std::vector<Stage> stages() const override { return {Stage::burn}; }
+
+    /// The Held test's contacts come from the pair context of the scene's hydrodynamics.
+    void connect(const std::vector<std::unique_ptr<Package<D>>>& packages) override {
+        for (const auto& p : packages)
+            if (const PairContext<D>* context = p->pairContext()) pairs_ = context;
+    }
 
     void run(Stage, ParticleStore<D>& store, double t) override {
         if (!projectiles_.empty() && t > lastEvaluation_) {
@@ -418,7 +425,7 @@ private:
     /// A particle's mass in the plane of the case: m, or in r-z its areal mass m / (2 pi r)
     /// (r floored at h/4, as the hydrodynamics does near the axis); with rho, its spacing.
     Real planarMass(Real m, const Vector& x, Real h) const {
-        return axisymmetric_ ? m / (2 * std::numbers::pi * std::max<Real>(std::abs(x[0]), 0.25 * h)) : m;
+        return axisymmetric_ ? m / (2 * std::numbers::pi * axisRadius(x, h)) : m;
     }
 
     bool burns(const std::string& set) const { return std::find(sets_.begin(), sets_.end(), set) != sets_.end(); }
@@ -434,6 +441,75 @@ private:
         bool initiated = false;
     };
 
+    /// The projectile particles touching a target, closer than contactRange (h_i + h_j)/2, in
+    /// set order, and which targets they touch: from the pair context's neighbour list (the
+    /// hydrodynamics', valid for the positions of this evaluation: it lists every pair closer than
+    /// support max(h_i, h_j)) where the contact range is within the kernel's support, else by a
+    /// search of its own among the projectile particles near the targets' bounding box.
+    void findContacts(const ParticleStore<D>& store, const std::vector<Index>& targets, std::vector<Index>& touching,
+                      std::vector<char>& touched) {
+        const auto& x = store.vector("x");
+        const auto& h = store.scalar("h");
+        const Index n = store.size();
+        if (pairs_ && contactRange_ <= pairs_->support() && pairs_->list().nOwned() == n) {
+            std::vector<Index> slot(n, -1);  // each target's place in `targets`
+            for (std::size_t k = 0; k < targets.size(); ++k) slot[targets[k]] = static_cast<Index>(k);
+            const auto& offsets = pairs_->list().offsets();
+            const auto& neighbours = pairs_->list().neighbours();
+            for (const auto& s : store.sets())
+                if (projectile(s.name))
+                    for (Index j = s.begin; j < s.end; ++j) {
+                        bool touches = false;
+                        for (Index k = offsets[j]; k < offsets[j + 1]; ++k) {
+                            const Index i = neighbours[k];
+                            if (i >= n || slot[i] < 0) continue;  // a ghost, or not a target
+                            if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
+                                touches = true;
+                                touched[slot[i]] = 1;
+                            }
+                        }
+                        if (touches) touching.push_back(j);
+                    }
+            return;
+        }
+        // the projectile particles within reach of the targets' bounding box
+        Vector lo = x[targets[0]], hi = x[targets[0]];
+        Real hMax = 0;
+        for (Index i : targets) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]), hMax = std::max(hMax, h[i]);
+        std::vector<Index> candidates;
+        for (const auto& s : store.sets())
+            if (projectile(s.name))
+                for (Index j = s.begin; j < s.end; ++j) {
+                    const Real reach = contactRange_ * 0.5 * (h[j] + hMax);
+                    if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all())
+                        candidates.push_back(j);
+                }
+        if (candidates.empty()) return;
+        // the neighbour search of the candidates (first) among them and the targets: it lists
+        // every pair closer than contactRange max(h_i, h_j), of which the touching ones are those
+        // closer than contactRange (h_i + h_j) / 2
+        const Index nCandidates = static_cast<Index>(candidates.size());
+        contactX_.clear();
+        contactH_.clear();
+        for (Index j : candidates) contactX_.push_back(x[j]), contactH_.push_back(h[j]);
+        for (Index i : targets) contactX_.push_back(x[i]), contactH_.push_back(h[i]);
+        contacts_.build(contactX_, contactH_, contactRange_, nCandidates);
+        for (Index c = 0; c < nCandidates; ++c) {
+            const Index j = candidates[c];
+            bool touches = false;
+            for (Index k = contacts_.offsets()[c]; k < contacts_.offsets()[c + 1]; ++k) {
+                const Index other = contacts_.neighbours()[k];
+                if (other < nCandidates) continue;  // another projectile particle
+                const Index i = targets[other - nCandidates];
+                if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
+                    touches = true;
+                    touched[other - nCandidates] = 1;
+                }
+            }
+            if (touches) touching.push_back(j);
+        }
+    }
+
     /// The Held test of the projectiles against the particles of the target sets (class
     /// description): the touching pairs from the neighbour search, then v0 and d; logged in
     /// held.dat. Nothing when no projectile touches a target.
@@ -448,44 +524,9 @@ private:
         for (std::size_t k : targetSets)
             for (Index i = store.sets()[k].begin; i < store.sets()[k].end; ++i) targets.push_back(i);
         if (targets.empty()) return std::nullopt;
-        // the projectile particles within reach of the targets' bounding box
-        Vector lo = x[targets[0]], hi = x[targets[0]];
-        Real hMax = 0;
-        for (Index i : targets) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]), hMax = std::max(hMax, h[i]);
-        std::vector<Index> candidates;
-        for (const auto& s : store.sets())
-            if (projectile(s.name))
-                for (Index j = s.begin; j < s.end; ++j) {
-                    const Real reach = contactRange_ * 0.5 * (h[j] + hMax);
-                    if (((x[j] - lo).array() >= -reach).all() && ((x[j] - hi).array() <= reach).all())
-                        candidates.push_back(j);
-                }
-        if (candidates.empty()) return std::nullopt;
-        // the neighbour search of the candidates (first) among them and the targets: it lists
-        // every pair closer than contactRange max(h_i, h_j), of which the touching ones are those
-        // closer than contactRange (h_i + h_j) / 2
-        const Index nCandidates = static_cast<Index>(candidates.size());
-        contactX_.clear();
-        contactH_.clear();
-        for (Index j : candidates) contactX_.push_back(x[j]), contactH_.push_back(h[j]);
-        for (Index i : targets) contactX_.push_back(x[i]), contactH_.push_back(h[i]);
-        contacts_.build(contactX_, contactH_, contactRange_, nCandidates);
         std::vector<Index> touching;
         std::vector<char> touched(targets.size(), 0);
-        for (Index c = 0; c < nCandidates; ++c) {
-            const Index j = candidates[c];
-            bool touches = false;
-            for (Index n = contacts_.offsets()[c]; n < contacts_.offsets()[c + 1]; ++n) {
-                const Index other = contacts_.neighbours()[n];
-                if (other < nCandidates) continue;  // another projectile particle
-                const Index i = targets[other - nCandidates];
-                if ((x[i] - x[j]).norm() < contactRange_ * 0.5 * (h[i] + h[j])) {
-                    touches = true;
-                    touched[other - nCandidates] = 1;
-                }
-            }
-            if (touches) touching.push_back(j);
-        }
+        findContacts(store, targets, touching, touched);
         if (touching.empty()) return std::nullopt;
         // the contact point and the target's velocity and sound speed: the touched targets' means
         Strike result;
@@ -646,7 +687,8 @@ private:
     bool axisymmetric_ = false;
     std::filesystem::path logDirectory_;
     std::unique_ptr<std::ofstream> heldLog_;
-    NeighbourList<D> contacts_{{.skinFraction = 0}};  ///< the Held test's contact search (scratch kept)
+    const PairContext<D>* pairs_ = nullptr;  ///< the hydrodynamics' pair context, if the scene has one
+    NeighbourList<D> contacts_{{.skinFraction = 0}};  ///< the Held test's own contact search (scratch kept)
     std::vector<Vector> contactX_;
     std::vector<Real> contactH_;
     double lastEvaluation_ = -great;

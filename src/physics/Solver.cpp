@@ -145,6 +145,7 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
         throw Error("'packages' must be a dictionary of packages: packages { gravity { ... } }",
                     case_.sphProperties.where("packages"));
     }
+    for (auto& p : packages_) p->connect(packages_);
 
     // The state eraCaseSetup writes is required; everything else (rates, pressure, sound speed,
     // ...) is read when present, so that a restart resumes exactly where the run stopped, and
@@ -211,7 +212,10 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
         log_ << "    set " << s.name << ": " << s.size() << " particles of " << s.material << "\n";
     log_ << "Packages:";
     if (packages_.empty()) log_ << " none (free motion)";
-    for (const auto& p : packages_) log_ << " " << p->name();
+    for (const auto& p : packages_) {
+        const std::string models = p->describe();
+        log_ << " " << p->name() << (models.empty() ? "" : " (" + models + ")");
+    }
     log_ << "\nFields:";
     for (const auto& f : store_.fields()) log_ << " " << f.name;
     log_ << "\nMemory: " << store_.bytesPerParticle() << " bytes of fields per particle\n"

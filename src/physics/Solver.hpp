@@ -13,7 +13,7 @@
 ///   the particle's set, index, id and position, the last good write) and write the state of the
 ///   offending step for ParaView (VTK/instability.pvd): a non-finite position, velocity or evolved
 ///   field, a density or smoothing length at or below zero, a particle that lost all its
-///   neighbours or a neighbour count that exploded (physics/NeighbourWatch.hpp), and a stable
+///   neighbours or a neighbour count that exploded (sph/NeighbourWatch.hpp), and a stable
 ///   time step collapsing below `deltaTCollapse` times the first step's.
 ///
 ///   A time directory holds, beside the fields and uniform/time, the state of the function
@@ -38,7 +38,7 @@
 #include "core/Dictionary.hpp"
 #include "io/CaseLayout.hpp"
 #include "particles/ParticleStore.hpp"
-#include "physics/EvolvedFields.hpp"
+#include "particles/EvolvedFields.hpp"
 #include "physics/DomainBox.hpp"
 #include "physics/Integrator.hpp"
 #include "physics/Package.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "HydroTestCase.hpp"
-#include "physics/GhostParticles.hpp"
+#include "sph/GhostParticles.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 
 #include "HydroTestCase.hpp"
 #include "kernels/Kernel.hpp"
-#include "physics/SolidStress.hpp"
+#include "sph/SolidStress.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "physics/SolidStress.hpp"
+#include "sph/SolidStress.hpp"
 
 #include <Eigen/Eigenvalues>
 

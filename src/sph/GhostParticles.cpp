@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "physics/GhostParticles.hpp"
+#include "sph/GhostParticles.hpp"
 
 namespace era {
 

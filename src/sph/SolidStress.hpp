@@ -38,7 +38,7 @@
 #include "materials/FailureModel.hpp"
 #include "materials/StrengthModel.hpp"
 #include "particles/ParticleStore.hpp"
-#include "physics/EvolvedFields.hpp"
+#include "particles/EvolvedFields.hpp"
 
 #include <memory>
 #include <vector>

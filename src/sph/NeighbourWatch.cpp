@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "physics/NeighbourWatch.hpp"
+#include "sph/NeighbourWatch.hpp"
 
 #include "core/Error.hpp"
 

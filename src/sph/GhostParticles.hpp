@@ -12,7 +12,7 @@
 ///   A field with ghosts is the owned values followed by each ghost's source value (positions and
 ///   velocities through the ghost's image map).
 
-#include "physics/GhostBoundary.hpp"
+#include "sph/GhostBoundary.hpp"
 
 #include <memory>
 #include <vector>

@@ -19,7 +19,7 @@
 ///   NeighbourWatch watch({.growthLimit = 20});
 ///   if (auto found = watch.check(list.offsets(), store.label("neighbours"))) ... // after each build
 
-#include "physics/Instability.hpp"
+#include "sph/Instability.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // NeighbourWatch: a particle losing all its neighbours between two searches, and a neighbour count
 // exploding, are reported with the particle and the count; ordinary changes are not.
-#include "physics/NeighbourWatch.hpp"
+#include "sph/NeighbourWatch.hpp"
 
 #include "core/Error.hpp"
 
