@@ -89,7 +89,7 @@ typename ForcesStage<D>::Options forcesOptions(const Dictionary& dict, bool axis
     if (dict.getWordOrDefault("pressureGradient", {"standard", "interface"}, "standard") == "interface")
         o.form.own = 0, o.form.partner = 1;
     if (dict.getWordOrDefault("energy", {"compatible", "symmetric"}, "compatible") == "symmetric")
-        o.form.selfWork = 0, o.form.pairWork = 0.5;
+        o.form.ownWork = 0.5, o.form.otherWork = 0.5;
     const bool correctedGradient =
         dict.getWordOrDefault("velocityGradient", {"standard", "corrected"}, "standard") == "corrected";
     const bool correctedDivergence =

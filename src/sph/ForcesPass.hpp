@@ -58,6 +58,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <type_traits>
 
 namespace era {
 
@@ -66,10 +67,10 @@ enum class StressDivergence { standard, correctedGradient, correctedDivergence }
 
 /// The pressure gradient and energy forms as the coefficients of one formula:
 ///   P_i = p_i / rho_i (own / rho_i + partner / rho_j),
-///   i's share of the pair's work = selfWork P_i + pairWork (P_i + P_j) (+ Pi_ij/2).
+///   i's share of the pair's work = ownWork P_i + otherWork P_j (+ Pi_ij/2), the same for S.
 struct PressureForm {
     Real own = 1, partner = 0;         ///< standard (1, 0); interface (0, 1)
-    Real selfWork = 1, pairWork = 0;   ///< compatible (1, 0); symmetric (0, 1/2)
+    Real ownWork = 1, otherWork = 0;   ///< compatible (1, 0); symmetric (1/2, 1/2)
 };
 
 /// What the forces pass reads and writes, with the ghosts' values where a neighbour's are read.
@@ -131,26 +132,29 @@ inline Real powerOf(Real f, Real n) {
     }
 }
 
-/// The pair sums a particle accumulates in the forces pass.
-template <int D, bool Solid>
+/// The pair sums a particle accumulates in the forces pass: what its form needs, no more (the
+/// pass zeroes, merges and reads every member of a particle's sums).
+struct NoSum {};
+template <int D, bool RZ, bool Solid, bool Moment>
 struct ForcesSums {
+    using Tensor = typename Dim<D>::Tensor;
     typename Dim<D>::Vector a = Dim<D>::Vector::Zero();
-    Real de = 0, drho = 0, muMax = 0, hoop = 0;
+    Real de = 0, drho = 0, muMax = 0;
+    [[no_unique_address]] std::conditional_t<RZ, Real, NoSum> hoop{};
+    [[no_unique_address]] std::conditional_t<Solid, Tensor, NoSum> gradV{};
+    [[no_unique_address]] std::conditional_t<Moment, Tensor, NoSum> moment{};
+    ForcesSums() {
+        if constexpr (Solid) gradV.setZero();
+        if constexpr (Moment) moment.setZero();
+    }
     void add(const ForcesSums& o) {
         a += o.a;
         de += o.de;
         drho += o.drho;
         muMax = std::max(muMax, o.muMax);
-        hoop += o.hoop;
-    }
-};
-template <int D>
-struct ForcesSums<D, true> : ForcesSums<D, false> {
-    typename Dim<D>::Tensor gradV = Dim<D>::Tensor::Zero(), moment = Dim<D>::Tensor::Zero();
-    void add(const ForcesSums& o) {
-        ForcesSums<D, false>::add(o);
-        gradV += o.gradV;
-        moment += o.moment;
+        if constexpr (RZ) hoop += o.hoop;
+        if constexpr (Solid) gradV += o.gradV;
+        if constexpr (Moment) moment += o.moment;
     }
 };
 
@@ -167,7 +171,7 @@ struct ForcesBody {
     ForcesViews<D> f;
     Viscosity viscosity;
 
-    using Sums = ForcesSums<D, Solid>;
+    using Sums = ForcesSums<D, RZ, Solid, moment>;
     struct Own {
         Real invRho, pressure, volume, hoopOf, exponent;
         Tensor stress;  ///< S_i / rho_i^2 (solids)
@@ -199,7 +203,6 @@ struct ForcesBody {
         const PressureForm& form = f.form;
         const Real termI = self.pressure * (form.own * self.invRho + form.partner * invRhoJ);
         const Real termJ = f.p[j] * invRhoJ * (form.own * invRhoJ + form.partner * self.invRho);
-        const Real pairTerm = form.pairWork * (termI + termJ);
         // c_ij / m_i: m_j (planar), (mu_j + m_j/(2 pi r_i))/2 (r-z), the radial component with
         // the areal mu_j; d_ij / (4 m_i) times the pair's mean radial velocity
         const Real sharedI = RZ ? 0.5 * (f.mu[j] + f.ring[j] * f.toAreal[i]) : f.mu[j];
@@ -231,12 +234,12 @@ struct ForcesBody {
             toJ.a += (f.mu[i] * scale) * gradW;
         }
         if constexpr (corrected) {
-            const Real pairWork = form.pairWork * vij.dot(pressure) + 0.5 * Pi * work;
-            toI.de += sharedI * (form.selfWork * termI * vij.dot(gi) + pairWork);
-            toJ.de += sharedJ * (form.selfWork * termJ * vij.dot(gj) + pairWork);
+            const Real workI = termI * vij.dot(gi), workJ = termJ * vij.dot(gj), viscous = 0.5 * Pi * work;
+            toI.de += sharedI * (form.ownWork * workI + form.otherWork * workJ + viscous);
+            toJ.de += sharedJ * (form.ownWork * workJ + form.otherWork * workI + viscous);
         } else {
-            toI.de += sharedI * (form.selfWork * termI + pairTerm + 0.5 * Pi) * work;
-            toJ.de += sharedJ * (form.selfWork * termJ + pairTerm + 0.5 * Pi) * work;
+            toI.de += sharedI * (form.ownWork * termI + form.otherWork * termJ + 0.5 * Pi) * work;
+            toJ.de += sharedJ * (form.ownWork * termJ + form.otherWork * termI + 0.5 * Pi) * work;
         }
         if constexpr (RZ) {
             toI.de += radialShareI * pressure[0];
@@ -266,9 +269,9 @@ struct ForcesBody {
                 toI.a += f.mu[j] * force;
                 toJ.a -= f.mu[i] * force;
             }
-            const Real pairWork = form.pairWork * vij.dot(force);
-            toI.de -= sharedI * (form.selfWork * vij.dot(forceI) + pairWork);
-            toJ.de -= sharedJ * (form.selfWork * vij.dot(forceJ) + pairWork);
+            const Real workI = vij.dot(forceI), workJ = vij.dot(forceJ);
+            toI.de -= sharedI * (form.ownWork * workI + form.otherWork * workJ);
+            toJ.de -= sharedJ * (form.ownWork * workJ + form.otherWork * workI);
             if constexpr (RZ) {
                 toI.de -= radialShareI * force[0];
                 toJ.de += radialShareJ * force[0];
