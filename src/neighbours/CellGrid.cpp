@@ -11,31 +11,17 @@
 
 namespace era {
 
+namespace {
+
+/// Bounding box of the points, exact (independent of the thread count); throws on a
+/// non-finite position.
 template <int D>
-void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real maxCellsPerParticle) {
+void boundingBox(const std::vector<typename Dim<D>::Vector>& x, typename Dim<D>::Vector& lo,
+                 typename Dim<D>::Vector& hi) {
+    using Vector = typename Dim<D>::Vector;
     const Index n = static_cast<Index>(x.size());
-    if (!(minCellSize > 0) || !std::isfinite(minCellSize))
-        throw Error(str() << "CellGrid: cell size " << minCellSize << " must be positive and finite");
-
-    order_.resize(n);
-    keys_.resize(n);
-    occupied_ = 0;
-    cellBegin_.assign(1, 0);
-    cellStart_.clear();
-    table_.clear();
-    wide_ = false;
-    if (n == 0) {
-        n_.fill(1);
-        lo_.setZero();
-        cellSize_ = minCellSize;
-        invCellSize_ = 1 / minCellSize;
-        hashed_ = false;
-        return;
-    }
-
-    // Bounding box (exact min/max: independent of the thread count), and a finiteness check.
-    Vector lo = Vector::Constant(std::numeric_limits<Real>::infinity());
-    Vector hi = -lo;
+    lo = Vector::Constant(std::numeric_limits<Real>::infinity());
+    hi = -lo;
     Index bad = -1;
 #pragma omp parallel if (n >= parallelMinimum)
     {
@@ -63,39 +49,95 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
         for (int d = 0; d < D; ++d) s << (d ? " " : "") << x[bad][d];
         throw Error(s << ")");
     }
+}
+
+constexpr Real maxPerSide = 1099511627776.0;  // 2^40 cells per side
+
+}  // namespace
+
+template <int D>
+void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real maxCellsPerParticle) {
+    const Index n = static_cast<Index>(x.size());
+    if (!(minCellSize > 0) || !std::isfinite(minCellSize))
+        throw Error(str() << "CellGrid: cell size " << minCellSize << " must be positive and finite");
+    if (n == 0) {
+        bin(x, Vector::Zero(), Vector::Zero(), Vector::Zero(), minCellSize, maxCellsPerParticle);
+        return;
+    }
+    Vector lo, hi;
+    boundingBox<D>(x, lo, hi);
 
     // Cells per side for a given cell size, in floating point (may exceed any integer).
-    auto cellsPerSide = [&](Real cs, std::array<Real, D>& nd) {
+    auto cellsPerSide = [&](Real cs) {
         const Real inv = 1 / cs;
-        Real total = 1;
-        for (int d = 0; d < D; ++d) {
-            nd[d] = std::floor((hi[d] - lo[d]) * inv) + 1;
-            total *= nd[d];
-        }
-        return total;
+        Real nMax = 1;
+        for (int d = 0; d < D; ++d) nMax = std::max(nMax, std::floor((hi[d] - lo[d]) * inv) + 1);
+        return nMax;
     };
-    std::array<Real, D> nd;
-    cellsPerSide(minCellSize, nd);
     // Rounding margin: cell coordinates carry a relative error of a few eps, i.e. up to
     // ~3 eps * nMax cells; two points closer than minCellSize must still be in adjacent cells.
-    Real cs = minCellSize * (1 + 16 * std::numeric_limits<Real>::epsilon() *
-                                     (*std::max_element(nd.begin(), nd.end()) + 2));
+    Real cs = minCellSize * (1 + roundingMargin(cellsPerSide(minCellSize)));
     // Integer cell coordinates: at most 2^40 cells per side (beyond that the positions cannot
     // resolve the cells anyway); only then is the cell enlarged.
-    constexpr Real maxPerSide = 1099511627776.0;  // 2^40
-    cellsPerSide(cs, nd);
-    if (const Real nMax = *std::max_element(nd.begin(), nd.end()); nMax > maxPerSide) {
-        cs *= 1.01 * nMax / maxPerSide;
-        cellsPerSide(cs, nd);
-    }
-    constexpr Real maxLinear = 4.611686018427387904e18;  // 2^62: the linear cell key fits 64 bits
-    const Real cellsTotal = cellsPerSide(cs, nd);
+    if (const Real nMax = cellsPerSide(cs); nMax > maxPerSide) cs *= 1.01 * nMax / maxPerSide;
+    bin(x, lo, hi, lo, cs, maxCellsPerParticle);
+}
 
-    lo_ = lo;
+template <int D>
+void CellGrid<D>::buildOnLattice(const std::vector<Vector>& x, const Vector& origin, Real cellSize,
+                                 Real maxCellsPerParticle) {
+    if (!(cellSize > 0) || !std::isfinite(cellSize))
+        throw Error(str() << "CellGrid: cell size " << cellSize << " must be positive and finite");
+    if (!origin.allFinite()) throw Error("CellGrid: the lattice origin is not finite");
+    if (x.empty()) {
+        bin(x, origin, origin, origin, cellSize, maxCellsPerParticle);
+        return;
+    }
+    Vector lo, hi;
+    boundingBox<D>(x, lo, hi);
+    const Real inv = 1 / cellSize;
+    for (int d = 0; d < D; ++d) {
+        if (lo[d] < origin[d])
+            throw Error(str() << "CellGrid: a point lies below the lattice origin in direction " << d << " ("
+                              << lo[d] << " < " << origin[d] << ")");
+        if (std::floor((hi[d] - origin[d]) * inv) - std::floor((lo[d] - origin[d]) * inv) + 1 > maxPerSide)
+            throw Error(str() << "CellGrid: more than 2^40 lattice cells of side " << cellSize
+                              << " per side between the points in direction " << d);
+    }
+    bin(x, lo, hi, origin, cellSize, maxCellsPerParticle);
+}
+
+template <int D>
+void CellGrid<D>::bin(const std::vector<Vector>& x, const Vector& boxLo, const Vector& boxHi, const Vector& origin,
+                      Real cs, Real maxCellsPerParticle) {
+    const Index n = static_cast<Index>(x.size());
+    order_.resize(n);
+    keys_.resize(n);
+    occupied_ = 0;
+    cellBegin_.assign(1, 0);
+    cellStart_.clear();
+    table_.clear();
+    occupiedCell_.clear();
+    wide_ = false;
+    lo_ = origin;
     cellSize_ = cs;
     invCellSize_ = 1 / cs;
-    for (int d = 0; d < D; ++d)  // the same arithmetic as cellOf: no coordinate exceeds n_d - 1
-        n_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) * invCellSize_)) + 1;
+    first_.fill(0);
+    if (n == 0) {
+        n_.fill(1);
+        hashed_ = false;
+        return;
+    }
+
+    // The cells between the points, the same arithmetic as cellOf: no coordinate exceeds n_d - 1.
+    Real cellsTotal = 1;
+    for (int d = 0; d < D; ++d) {
+        const Real first = std::floor((boxLo[d] - lo_[d]) * invCellSize_);
+        first_[d] = static_cast<std::int64_t>(first);
+        n_[d] = static_cast<std::int64_t>(std::floor((boxHi[d] - lo_[d]) * invCellSize_) - first) + 1;
+        cellsTotal *= static_cast<Real>(n_[d]);
+    }
+    constexpr Real maxLinear = 4.611686018427387904e18;  // 2^62: the linear cell key fits 64 bits
     wide_ = cellsTotal >= maxLinear;
     hashed_ = wide_ || cellsTotal > maxCellsPerParticle * static_cast<Real>(n);
 
@@ -181,12 +223,14 @@ void CellGrid<D>::build(const std::vector<Vector>& x, Real minCellSize, Real max
         std::uint64_t capacity = 16;
         while (capacity < 2 * static_cast<std::uint64_t>(occupied_)) capacity <<= 1;
         table_.assign(capacity, Slot{});
+        occupiedCell_.reserve(static_cast<std::size_t>(occupied_));
         mask_ = capacity - 1;
         for (Index c = 0; c < occupied_; ++c) {
             const Cell cell = cellOf(x[order_[cellBegin_[c]]]);
             std::uint64_t s = hash(cell) & mask_;
             while (table_[s].begin >= 0) s = (s + 1) & mask_;
             table_[s] = Slot{cell, cellBegin_[c], cellBegin_[c + 1]};
+            occupiedCell_.push_back(cell);
         }
     }
     if (wide_) cells_ = {};
@@ -196,6 +240,7 @@ template <int D>
 std::size_t CellGrid<D>::bytes() const {
     return order_.capacity() * sizeof(Index) +
            (cellStart_.capacity() + cellBegin_.capacity()) * sizeof(Index) + table_.capacity() * sizeof(Slot) +
+           occupiedCell_.capacity() * sizeof(Cell) +
            (keys_.capacity() + keyScratch_.capacity()) * sizeof(std::uint64_t) +
            orderScratch_.capacity() * sizeof(Index);
 }

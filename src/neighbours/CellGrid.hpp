@@ -13,9 +13,16 @@
 ///       integer coordinates. Past 2^62 cells the linear key would overflow: the particles are
 ///       then sorted by their coordinates (one radix sort per direction) instead.
 ///   Particles in a cell keep increasing index order. The cell side is enlarged by a relative
-///   16 * eps * (cells per side + 2) so that rounding in the cell coordinates can never put two
-///   points closer than minCellSize into non-adjacent cells; it is enlarged further only past
-///   2^40 cells per side, where positions no longer resolve the cells.
+///   16 * eps * (cells per side + 2) (roundingMargin) so that rounding in the cell coordinates can
+///   never put two points closer than minCellSize into non-adjacent cells; it is enlarged further
+///   only past 2^40 cells per side, where positions no longer resolve the cells.
+///
+///   buildOnLattice bins onto a given lattice instead: cells [o + c a, o + (c + 1) a) of a given
+///   origin o and side a, c >= 0 the lattice coordinates, the grid holding the cells from
+///   firstCell() on that its points occupy. Lattices of sides a / 2^k on one origin nest
+///   exactly (the cell coordinates of a point at level k are those at level k + 1 halved, in
+///   floating point too: scaling by 2^k is exact): the levels of NeighbourList.
+///   forEachRangeInBox gives the particles of any box of cells, one range per row of cells.
 ///
 /// Usage
 ///   CellGrid<2> grid;
@@ -33,6 +40,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace era {
@@ -49,11 +58,23 @@ public:
 
     /// Bin the points x (finite, checked) into cells of side >= minCellSize (> 0).
     void build(const std::vector<Vector>& x, Real minCellSize, Real maxCellsPerParticle = 8);
+    /// Bin the points x (finite, checked, each >= origin in every direction) into the cells of the
+    /// lattice of side cellSize on origin, taken as given (the caller adds roundingMargin); at
+    /// most 2^40 cells per side between the points.
+    void buildOnLattice(const std::vector<Vector>& x, const Vector& origin, Real cellSize,
+                        Real maxCellsPerParticle = 8);
+    /// The relative enlargement of a cell that keeps two points closer than its side in adjacent
+    /// cells despite rounding, for a grid of that many cells per side: 16 eps (cells + 2).
+    static Real roundingMargin(Real cellsPerSide) {
+        return 16 * std::numeric_limits<Real>::epsilon() * (cellsPerSide + 2);
+    }
 
     Index size() const { return static_cast<Index>(order_.size()); }
     Real cellSize() const { return cellSize_; }
     bool hashed() const { return hashed_; }
     const Cell& cellsPerDirection() const { return n_; }
+    /// Lattice coordinates of the grid's cell (0, ..., 0): cell c is lattice cell firstCell() + c.
+    const Cell& firstCell() const { return first_; }
     Index occupiedCells() const { return occupied_; }
 
     /// Particle indices in cell order (stable: increasing index within a cell).
@@ -66,8 +87,8 @@ public:
     Cell cellOf(const Vector& p) const {
         Cell c;
         for (int d = 0; d < D; ++d) {
-            const auto q = static_cast<std::int64_t>(std::floor((p[d] - lo_[d]) * invCellSize_));
-            c[d] = std::clamp<std::int64_t>(q, 0, n_[d] - 1);
+            const Real q = std::floor((p[d] - lo_[d]) * invCellSize_) - static_cast<Real>(first_[d]);
+            c[d] = static_cast<std::int64_t>(std::clamp<Real>(q, 0, static_cast<Real>(n_[d] - 1)));
         }
         return c;
     }
@@ -75,7 +96,16 @@ public:
     /// Call f(begin, end) for ranges [begin, end) of the sorted particles that together hold
     /// exactly the particles of the (up to) 3^D cells adjacent to c, including c.
     template <class F>
-    void forEachAdjacentRange(const Cell& c, F&& f) const;
+    void forEachAdjacentRange(const Cell& c, F&& f) const {
+        Cell lo = c, hi = c;
+        for (int d = 0; d < D; ++d) --lo[d], ++hi[d];
+        forEachRangeInBox(lo, hi, f);
+    }
+    /// Call f(begin, end) for ranges [begin, end) of the sorted particles that together hold
+    /// exactly the particles of the cells c with lo <= c <= hi (grid coordinates, any values:
+    /// clipped to the grid), one range per row of cells along direction 0.
+    template <class F>
+    void forEachRangeInBox(Cell lo, Cell hi, F&& f) const;
 
     std::size_t bytes() const;
     /// Free the sort scratch (cell keys and radix buffers, 24 bytes a particle) until the next build.
@@ -108,6 +138,16 @@ private:
         }
         return key;
     }
+    /// Cells ordered as they are sorted: direction D-1 most significant.
+    static bool before(const Cell& a, const Cell& b) {
+        for (int d = D - 1; d >= 0; --d)
+            if (a[d] != b[d]) return a[d] < b[d];
+        return false;
+    }
+    /// The particles of the cells row[0] in [x0, x1] of one row: one range (empty: b >= e).
+    std::pair<Index, Index> rowRange(Cell row, std::int64_t x0, std::int64_t x1) const;
+    void bin(const std::vector<Vector>& x, const Vector& lo, const Vector& hi, const Vector& origin, Real cellSize,
+             Real maxCellsPerParticle);
     const Slot* find(const Cell& c) const {
         for (std::uint64_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
             const Slot& slot = table_[s];
@@ -120,6 +160,7 @@ private:
     Real cellSize_ = 0;
     Real invCellSize_ = 0;
     Cell n_{};
+    Cell first_{};  ///< lattice coordinates of cell 0
     bool hashed_ = false;
     bool wide_ = false;  ///< more than 2^62 cells: sorted by coordinates, not by a linear key
     Index occupied_ = 0;
@@ -128,6 +169,7 @@ private:
     std::vector<Index> cellBegin_;  ///< occupied cells: first sorted position, then n
     std::vector<Index> cellStart_;  ///< dense: nCells + 1 entries
     std::vector<Slot> table_;       ///< hashed: power-of-two open-addressing table
+    std::vector<Cell> occupiedCell_;  ///< hashed: the occupied cells in sorted order (wide rows)
     std::uint64_t mask_ = 0;
     std::vector<std::uint64_t> keys_, keyScratch_;
     std::vector<Index> orderScratch_;
@@ -135,42 +177,55 @@ private:
 };
 
 template <int D>
-template <class F>
-void CellGrid<D>::forEachAdjacentRange(const Cell& c, F&& f) const {
-    if (order_.empty()) return;
-    const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
-    const std::int64_t x1 = std::min<std::int64_t>(c[0] + 1, n_[0] - 1);
-    constexpr int rows = D == 1 ? 1 : (D == 2 ? 3 : 9);
-    for (int r = 0; r < rows; ++r) {
-        // Row offset in directions 1..D-1, each in {-1, 0, 1}.
-        Cell row = c;
-        bool inside = true;
-        int code = r;
-        for (int d = 1; d < D; ++d) {
-            row[d] = c[d] + (code % 3) - 1;
-            code /= 3;
-            inside = inside && row[d] >= 0 && row[d] < n_[d];
-        }
-        if (!inside) continue;
-        if (!hashed_) {
-            row[0] = 0;
-            const std::uint64_t rowKey = linearKey(row);
-            const Index b = cellStart_[rowKey + x0];
-            const Index e = cellStart_[rowKey + x1 + 1];
-            if (b < e) f(b, e);
-        } else {
-            // Occupied cells of one row are consecutive runs (cells sorted with direction 0
-            // fastest): merge them into one range.
-            Index b = 0, e = -1;
-            for (std::int64_t cx = x0; cx <= x1; ++cx) {
-                row[0] = cx;
-                if (const Slot* s = find(row)) {
-                    if (e < 0) b = s->begin;
-                    e = s->end;
-                }
+inline std::pair<Index, Index> CellGrid<D>::rowRange(Cell row, std::int64_t x0, std::int64_t x1) const {
+    if (!hashed_) {
+        row[0] = 0;
+        const std::uint64_t rowKey = linearKey(row);
+        return {cellStart_[rowKey + x0], cellStart_[rowKey + x1 + 1]};
+    }
+    // Occupied cells of one row are consecutive runs (cells sorted with direction 0 fastest):
+    // one range. Short rows: a hash look-up per cell; long ones: two binary searches.
+    if (x1 - x0 < 8) {
+        Index b = 0, e = -1;
+        for (std::int64_t cx = x0; cx <= x1; ++cx) {
+            row[0] = cx;
+            if (const Slot* s = find(row)) {
+                if (e < 0) b = s->begin;
+                e = s->end;
             }
-            if (e > b) f(b, e);
         }
+        return {b, e};
+    }
+    row[0] = x0;
+    const auto first = std::lower_bound(occupiedCell_.begin(), occupiedCell_.end(), row, before);
+    row[0] = x1 + 1;
+    const auto last = std::lower_bound(first, occupiedCell_.end(), row, before);
+    return {cellBegin_[first - occupiedCell_.begin()], cellBegin_[last - occupiedCell_.begin()]};
+}
+
+template <int D>
+template <class F>
+void CellGrid<D>::forEachRangeInBox(Cell lo, Cell hi, F&& f) const {
+    if (order_.empty()) return;
+    for (int d = 0; d < D; ++d) {
+        lo[d] = std::max<std::int64_t>(lo[d], 0);
+        hi[d] = std::min<std::int64_t>(hi[d], n_[d] - 1);
+        if (lo[d] > hi[d]) return;
+    }
+    Cell row = lo;
+    for (;;) {
+        const auto [b, e] = rowRange(row, lo[0], hi[0]);
+        if (b < e) f(b, e);
+        // Next row: directions 1 .. D-1 as the digits of a counter.
+        int d = 1;
+        for (; d < D; ++d) {
+            if (row[d] < hi[d]) {
+                ++row[d];
+                break;
+            }
+            row[d] = lo[d];
+        }
+        if (d >= D) return;
     }
 }
 

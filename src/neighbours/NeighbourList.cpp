@@ -6,6 +6,7 @@
 #include "neighbours/RadixSort.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -55,28 +56,32 @@ const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Can
     return from;
 }
 
-/// The neighbour search proper, cell by cell. The particles of one cell share their candidates
-/// (the 3^D adjacent cells): they are gathered once into a per-thread buffer and sorted by index
-/// once, then each particle of the cell keeps the candidates that pass the distance test (one
-/// branch-free pass), so its list comes out in increasing j order with no per-particle sort.
+/// The neighbour search proper, cell by cell over the occupied cells of every level. The
+/// particles of one cell share their candidates (the cells of every level that can hold a
+/// neighbour, NeighbourList.hpp): they are gathered once into a per-thread buffer and sorted by
+/// index once, then each particle of the cell keeps the candidates that pass the distance test
+/// (one branch-free pass), so its list comes out in increasing j order with no per-particle sort.
 /// Cells are handed out dynamically (clustered particles make uneven work). Each thread appends
 /// its lists to its own buffer (entries of type J: 32-bit when the indices fit) and notes where
 /// each list starts; then the counts are summed into the CSR offsets and every list is copied
 /// into place, in parallel over i. Threads meet at two barriers only (no ordered hand-over),
 /// which matters when the cores are shared.
-template <int D, class J>
-void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::NeighbourCandidate<D>>& sorted, Real skin,
-                    Index nOwned, std::vector<Index>& offsets, std::vector<NeighbourIndex>& neighbours,
-                    std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart) {
+template <int D, class J, class Levels>
+void findNeighbours(const Levels& levels, const std::vector<detail::NeighbourCandidate<D>>& sorted, Index nOwned,
+                    std::vector<Index>& offsets, std::vector<NeighbourIndex>& neighbours,
+                    std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart,
+                    std::size_t& distanceTests) {
     using Vector = typename Dim<D>::Vector;
     using Candidate = detail::NeighbourCandidate<D>;
+    using Cell = typename CellGrid<D>::Cell;
     constexpr int threadShift = 48;  // listStart = thread << 48 | start in that thread's buffer
-    const Index nCells = grid.occupiedCells();
-    const Index* cellBegin = grid.cellBegins().data();
+    const int nLevels = static_cast<int>(levels.size());
+    const Index nCells = nLevels == 0 ? 0 : levels.back().firstCell + levels.back().grid.occupiedCells();
     const Candidate* all = sorted.data();
     listStart.resize(static_cast<std::size_t>(nOwned));
+    std::size_t tests = 0;
 
-#pragma omp parallel if (static_cast<Index>(sorted.size()) >= parallelMinimum && nOwned > 0)
+#pragma omp parallel reduction(+ : tests) if (static_cast<Index>(sorted.size()) >= parallelMinimum && nOwned > 0)
     {
 #pragma omp single
         {
@@ -90,17 +95,40 @@ void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::Neighbour
         std::vector<std::size_t> runs;
 #pragma omp for schedule(dynamic, 16)
         for (Index c = 0; c < nCells; ++c) {
-            const Index kb0 = cellBegin[c], ke0 = cellBegin[c + 1];
+            int a = nLevels - 1;
+            while (levels[a].firstCell > c) --a;
+            const auto& la = levels[a];
+            const Index* cellBegin = la.grid.cellBegins().data();
+            const Index kb0 = la.start + cellBegin[c - la.firstCell], ke0 = la.start + cellBegin[c - la.firstCell + 1];
             bool owned = false;
             for (Index k = kb0; k < ke0; ++k) owned = owned || all[k].j < nOwned;
             if (!owned) continue;  // ghosts only: no lists here
 
+            // The cell's lattice coordinates at its level, then the boxes of cells of every level.
+            Cell g = la.grid.cellOf(all[kb0].x);
+            for (int d = 0; d < D; ++d) g[d] += la.grid.firstCell()[d];
             near.clear();
-            grid.forEachAdjacentRange(grid.cellOf(all[kb0].x), [&](Index kb, Index ke) {
-                const std::size_t at = near.size();
-                near.resize(at + static_cast<std::size_t>(ke - kb));
-                std::copy(all + kb, all + ke, near.data() + at);
-            });
+            for (const auto& lb : levels) {
+                Cell lo, hi;
+                for (int d = 0; d < D; ++d) {
+                    if (lb.k <= la.k) {  // coarser: the 3^D cells around the parent
+                        const std::int64_t parent = g[d] >> (la.k - lb.k);
+                        lo[d] = parent - 1;
+                        hi[d] = parent + 1;
+                    } else {  // finer: the cells inside the 3^D neighbourhood
+                        const std::int64_t scale = std::int64_t(1) << (lb.k - la.k);
+                        lo[d] = (g[d] - 1) * scale;
+                        hi[d] = (g[d] + 2) * scale - 1;
+                    }
+                    lo[d] -= lb.grid.firstCell()[d];
+                    hi[d] -= lb.grid.firstCell()[d];
+                }
+                lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) {
+                    const std::size_t at = near.size();
+                    near.resize(at + static_cast<std::size_t>(ke - kb));
+                    std::copy(all + lb.start + kb, all + lb.start + ke, near.data() + at);
+                });
+            }
             const std::size_t m = near.size();
             const Candidate* cand = mergeRunsByIndex(near, merged, runs);
 
@@ -108,14 +136,15 @@ void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::Neighbour
                 const Index i = all[k].j;
                 if (i >= nOwned) continue;
                 const Vector xi = all[k].x;
-                const Real shi = all[k].sh;
+                const Real reachI = all[k].reach;
                 const std::size_t start = buffer.size();
                 buffer.resize(start + m);
+                tests += m;
                 J* out = buffer.data() + start;
                 std::size_t count = 0;
                 for (std::size_t q = 0; q < m; ++q) {
                     // Branch-free: always store the candidate, keep it if it passes.
-                    const Real rc = std::max(shi, cand[q].sh) + skin;
+                    const Real rc = std::max(reachI, cand[q].reach);
                     const Real r2 = (cand[q].x - xi).squaredNorm();
                     out[count] = static_cast<J>(cand[q].j);
                     count += static_cast<std::size_t>((r2 < rc * rc) & (cand[q].j != i));
@@ -137,7 +166,10 @@ void findNeighbours(const CellGrid<D>& grid, const std::vector<detail::Neighbour
             std::copy(from, from + (offsets[i + 1] - offsets[i]), neighbours.begin() + offsets[i]);
         }
     }
+    distanceTests = tests;
 }
+
+constexpr Real maxCellsPerSide = 1099511627776.0;  // 2^40, as CellGrid
 
 }  // namespace
 
@@ -162,35 +194,126 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
         throw Error(str() << "NeighbourList::build: " << n << " particles: the neighbour indices hold at most "
                           << std::numeric_limits<NeighbourIndex>::max());
 
-    Real hMax = 0;
-    Index bad = n;
-#pragma omp parallel for schedule(static) reduction(max : hMax) reduction(min : bad) if (n >= parallelMinimum)
-    for (Index i = 0; i < n; ++i) {
-        if (h[i] > 0 && std::isfinite(h[i]))
-            hMax = std::max(hMax, h[i]);
-        else
-            bad = std::min(bad, i);
+    // The extremes of h and the bounding box (exact: independent of the thread count).
+    Real hMax = 0, hMin = std::numeric_limits<Real>::infinity();
+    Index bad = n, badX = n;
+    Vector lo = Vector::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
+#pragma omp parallel if (n >= parallelMinimum)
+    {
+        Vector tlo = lo, thi = hi;
+#pragma omp for schedule(static) reduction(max : hMax) reduction(min : hMin, bad, badX) nowait
+        for (Index i = 0; i < n; ++i) {
+            if (h[i] > 0 && std::isfinite(h[i])) {
+                hMax = std::max(hMax, h[i]);
+                hMin = std::min(hMin, h[i]);
+            } else {
+                bad = std::min(bad, i);
+            }
+            if (x[i].allFinite()) {
+                tlo = tlo.cwiseMin(x[i]);
+                thi = thi.cwiseMax(x[i]);
+            } else {
+                badX = std::min(badX, i);
+            }
+        }
+#pragma omp critical(eraNeighbourListBox)
+        {
+            lo = lo.cwiseMin(tlo);
+            hi = hi.cwiseMax(thi);
+        }
     }
     if (bad < n)
         throw Error(str() << "NeighbourList::build: h of particle " << bad << " is " << h[bad]
                           << "; smoothing lengths must be positive and finite");
+    if (badX < n) {
+        str s;
+        s << "NeighbourList::build: position of particle " << badX << " is not finite (";
+        for (int d = 0; d < D; ++d) s << (d ? " " : "") << x[badX][d];
+        throw Error(s << ")");
+    }
 
     built_ = false;
     nOwned_ = nOwned;
     support_ = support;
-    skin_ = settings_.skinFraction * support * hMax;
+    reachFactor_ = (1 + settings_.skinFraction) * support;
     offsets_.assign(static_cast<std::size_t>(nOwned) + 1, 0);
-    if (n == 0) neighbours_.clear();
-    if (n > 0) {
-        grid_.build(x, support * hMax + skin_, settings_.maxCellsPerParticle);
+    levels_.clear();
+    distanceTests_ = 0;
+    if (n == 0) {
+        neighbours_.clear();
+        cellSize_ = reachFactor_;
+    } else {
+        // Level 0: cells of the largest reach, enlarged by the rounding margin (and past 2^40
+        // cells per side, as CellGrid); level k: 2^-k of that, used while its margin holds,
+        // down to the smallest reach.
+        const Real extent = (hi - lo).maxCoeff();
+        auto cellsPerSide = [&](Real a) { return std::floor(extent / a) + 1; };
+        const Real reachMax = reachFactor_ * hMax, reachMin = reachFactor_ * hMin;
+        Real a0 = reachMax * (1 + CellGrid<D>::roundingMargin(cellsPerSide(reachMax)));
+        if (const Real nMax = cellsPerSide(a0); nMax > maxCellsPerSide) a0 *= 1.01 * nMax / maxCellsPerSide;
+        cellSize_ = a0;
+        std::array<Real, maxLevels> fits{};  // level k holds the reaches <= fits[k]
+        int finest = 0;
+        for (int k = 1; k < maxLevels; ++k) {
+            const Real a = std::ldexp(a0, -k), cells = cellsPerSide(a);
+            fits[k] = a / (1 + CellGrid<D>::roundingMargin(cells));
+            if (cells > maxCellsPerSide || fits[k] < reachMin) break;
+            finest = k;
+        }
+        auto levelOf = [&](Real reach) {
+            int k = std::clamp(static_cast<int>(std::floor(std::log2(a0 / reach))), 0, finest);
+            while (k > 0 && reach > fits[k]) --k;
+            while (k < finest && reach <= fits[k + 1]) ++k;
+            return k;
+        };
 
-        // Positions, support * h and index in grid order: one stream of candidates.
-        const Index* order = grid_.order().data();
-        sorted_.resize(n);
+        // The particles of each level in increasing index order (a counting sort).
+        std::array<Index, maxLevels + 1> levelStart{};
+        if (finest > 0) {
+            levelOf_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= parallelMinimum)
-        for (Index k = 0; k < n; ++k) sorted_[k] = {x[order[k]], support * h[order[k]], order[k]};
+            for (Index i = 0; i < n; ++i) levelOf_[i] = static_cast<unsigned char>(levelOf(reachFactor_ * h[i]));
+            for (Index i = 0; i < n; ++i) ++levelStart[levelOf_[i] + 1];
+            for (int k = 0; k < maxLevels; ++k) levelStart[k + 1] += levelStart[k];
+            members_.resize(n);
+            std::array<Index, maxLevels> at{};
+            std::copy(levelStart.begin(), levelStart.end() - 1, at.begin());
+            for (Index i = 0; i < n; ++i) members_[at[levelOf_[i]]++] = i;
+        } else {
+            std::fill(levelStart.begin() + 1, levelStart.end(), n);
+        }
 
-        findNeighbours<D, NeighbourIndex>(grid_, sorted_, skin_, nOwned, offsets_, neighbours_, scratch_, listStart_);
+        // One grid per occupied level, on the lattice of its cell size; the particles, level by
+        // level in grid order, in one stream of candidates.
+        sorted_.resize(n);
+        Index cells = 0;
+        for (int k = 0; k <= finest; ++k) {
+            const Index begin = levelStart[k], count = levelStart[k + 1] - begin;
+            if (count == 0) continue;
+            levels_.emplace_back();
+            Level& level = levels_.back();
+            level.k = k;
+            level.start = begin;
+            level.firstCell = cells;
+            const Index* member = finest > 0 ? members_.data() + begin : nullptr;
+            if (member) {
+                levelX_.resize(count);
+#pragma omp parallel for schedule(static) if (count >= parallelMinimum)
+                for (Index q = 0; q < count; ++q) levelX_[q] = x[member[q]];
+            }
+            level.grid.buildOnLattice(member ? levelX_ : x, lo, std::ldexp(a0, -k), settings_.maxCellsPerParticle);
+            cells += level.grid.occupiedCells();
+            const Index* order = level.grid.order().data();
+            detail::NeighbourCandidate<D>* out = sorted_.data() + begin;
+#pragma omp parallel for schedule(static) if (count >= parallelMinimum)
+            for (Index q = 0; q < count; ++q) {
+                const Index i = member ? member[order[q]] : order[q];
+                out[q] = {x[i], reachFactor_ * h[i], i};
+            }
+        }
+
+        findNeighbours<D, NeighbourIndex>(levels_, sorted_, nOwned, offsets_, neighbours_, scratch_, listStart_,
+                                          distanceTests_);
     }
     x0_.assign(x.begin(), x.end());
     h0_.assign(h.begin(), h.end());
@@ -202,23 +325,30 @@ template <int D>
 bool NeighbourList<D>::needsRebuild(const std::vector<Vector>& x, const std::vector<Real>& h) const {
     if (!built_ || x.size() != x0_.size() || h.size() != h0_.size()) return true;
     const Index n = static_cast<Index>(x.size());
-    Real d2Max = 0, dhMax = 0;
-    bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max : d2Max, dhMax) reduction(|| : bad) if (n >= parallelMinimum)
+    const Real skinFactor = settings_.skinFraction * support_;
+    bool bad = false, over = false;
+#pragma omp parallel for schedule(static) reduction(|| : bad, over) if (n >= parallelMinimum)
     for (Index i = 0; i < n; ++i) {
         const Real d2 = (x[i] - x0_[i]).squaredNorm();
         const Real dh = h[i] - h0_[i];
         bad = bad || !std::isfinite(d2) || !std::isfinite(dh);
-        d2Max = std::max(d2Max, d2);
-        dhMax = std::max(dhMax, dh);
+        // 2 (d + s max(dh, 0)) > f s h0, without the square root: 2 d > budget.
+        const Real budget = skinFactor * h0_[i] - 2 * support_ * std::max<Real>(dh, 0);
+        over = over || budget < 0 || 4 * d2 > budget * budget;
     }
-    return bad || 2 * std::sqrt(d2Max) + support_ * dhMax > skin_;
+    return bad || over;
+}
+
+template <int D>
+bool NeighbourList<D>::hashedGrid() const {
+    return std::any_of(levels_.begin(), levels_.end(), [](const Level& l) { return l.grid.hashed(); });
 }
 
 template <int D>
 std::size_t NeighbourList<D>::scratchBytes() const {
-    std::size_t bytes =
-        sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) + listStart_.capacity() * sizeof(std::uint64_t);
+    std::size_t bytes = sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) +
+                        listStart_.capacity() * sizeof(std::uint64_t) + levelOf_.capacity() +
+                        members_.capacity() * sizeof(Index) + levelX_.capacity() * sizeof(Vector);
     for (const auto& b : scratch_) bytes += b.capacity() * sizeof(NeighbourIndex);
     return bytes;
 }
@@ -227,8 +357,11 @@ template <int D>
 void NeighbourList<D>::releaseScratch() {
     std::vector<detail::NeighbourCandidate<D>>().swap(sorted_);
     std::vector<std::uint64_t>().swap(listStart_);
+    std::vector<unsigned char>().swap(levelOf_);
+    std::vector<Index>().swap(members_);
+    std::vector<Vector>().swap(levelX_);
     scratch_.clear();
-    grid_.releaseScratch();
+    for (auto& level : levels_) level.grid.releaseScratch();
 }
 
 template <int D>
@@ -240,7 +373,9 @@ template <int D>
 std::size_t NeighbourList<D>::bytes() const {
     return offsets_.capacity() * sizeof(Index) + neighbours_.capacity() * sizeof(NeighbourIndex) +
            x0_.capacity() * sizeof(Vector) +
-           h0_.capacity() * sizeof(Real) + grid_.bytes() + scratchBytes();
+           h0_.capacity() * sizeof(Real) + scratchBytes() +
+           std::accumulate(levels_.begin(), levels_.end(), std::size_t(0),
+                           [](std::size_t b, const Level& l) { return b + l.grid.bytes(); });
 }
 
 template <int D>

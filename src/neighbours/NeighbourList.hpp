@@ -1,29 +1,44 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// Description
-///   Verlet neighbour lists with a skin, built on a cell-linked grid (CellGrid), stored as one
-///   CSR array. Pair (i, j), i != j, is listed when
-///       |x_i - x_j| < support * max(h_i, h_j) + skin,   skin = skinFraction * support * max h,
-///   for every owned particle i < nOwned among all particles (ghosts follow the owned ones: they
-///   get no list of their own but appear as neighbours). Each list is in increasing j order, so
-///   the result does not depend on the thread count. The grid cell is the largest cut-off,
-///   support * max h + skin: with h varying by a factor F the small-h particles test ~F^D more
-///   candidates than they need (a multi-level grid would fix that; not needed so far).
+///   Verlet neighbour lists with a skin per pair, built on nested cell-linked grids (CellGrid),
+///   stored as one CSR array. Pair (i, j), i != j, is listed when
+///       |x_i - x_j| < (1 + f) * support * max(h_i, h_j),   f = skinFraction,
+///   i.e. within the pair's support radius plus its own skin, skin_ij = f * support * max(h_i, h_j)
+///   (h at the build), for every owned particle i < nOwned among all particles (ghosts follow
+///   the owned ones: they get no list of their own but appear as neighbours). Each list is in
+///   increasing j order, so the result does not depend on the thread count.
 ///
-///   Build: O(N) parallel binning (CellGrid: radix sort by cell, dense or hashed cells), then,
-///   in parallel over occupied cells, the candidates of the 3^D adjacent cells are gathered once
-///   per cell and merged into index order; each particle of the cell keeps those that pass a
-///   branch-free distance test, so its list comes out sorted. Lists go to per-thread scratch
-///   and are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
+///   Grid levels (a nested grid, as Spheral's NestedGridNeighbor; Owen et al. 1998): level k
+///   has cells of side a_0 / 2^k on one origin, a_0 the largest reach (1 + f) support max h
+///   (with CellGrid's rounding margin); a particle lives on the finest level whose cell holds its
+///   reach, so a level's reaches lie within a factor 2 (at most 16 levels: h over a factor 2^15).
+///   The particles of a cell of level a take their candidates from every occupied level b: for
+///   b <= a (larger h) the 3^D cells of level b around the cell's parent, for b > a (smaller h) the
+///   level-b cells inside the cell's 3^D neighbourhood; the pair's reach is at most the larger
+///   level's cell, so no pair is missed, and a small-h particle never tests the candidates of a
+///   large-h particle's whole cut-off (with h over a factor F, one grid of the largest cut-off
+///   made it test ~F^D times too many). With h within a factor 2 there is one level, the grid of
+///   the single cut-off.
+///
+///   Build: O(N) parallel binning per level (CellGrid: radix sort by cell, dense or hashed
+///   cells), then, in parallel over the occupied cells of all levels, the candidates are gathered
+///   once per cell and merged into index order; each particle of the cell keeps those that pass a
+///   branch-free distance test, so its list comes out sorted. Lists go to per-thread scratch and
+///   are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
 ///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
 ///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
 ///   10^6 particles, cores otherwise idle): 0.23 s on one thread, 0.15 s on two when the
 ///   particles are spatially sorted; 0.34 s / 0.21 s in random order.
-
-///   Reuse (Verlet 1967): between builds each particle moves by at most dmax and h grows by at
-///   most dh; every pair with |x_i - x_j| < support * max(h_i, h_j) now was listed at the build
-///   if 2 dmax + support * dh <= skin. needsRebuild() tests exactly that; with fixed h it is
-///   "some particle moved more than skin/2".
+///
+///   Reuse (Verlet 1967), per particle: let d_i = |x_i - x_i(build)| and g_i = max(h_i - h_i(build), 0).
+///   A pair (i, j) not listed had r_build >= (1 + f) s M, M = max of the two h at the build; now
+///   r >= r_build - d_i - d_j and s max(h_i, h_j) <= s M + s max(g_i, g_j), so it is still outside
+///   the support s max(h_i, h_j) if d_i + d_j + s max(g_i, g_j) <= f s M. That holds for every pair when
+///       2 (d_i + s g_i) <= f s h_i(build)   for every particle i,
+///   since then the left side is at most (d_i + s g_i) + (d_j + s g_j) <= f s (h_i + h_j)(build) / 2
+///   <= f s M. needsRebuild() tests exactly that: each particle may move, and grow its support,
+///   by half its own skin (with fixed h: "some particle moved more than half its skin").
 ///
 ///   spatialOrder() sorts particles along a Hilbert curve of cells (Skilling 2004) so that
 ///   particles close in space are close in memory (ParticleStore::permute applies it).
@@ -36,6 +51,8 @@
 /// References
 ///   L. Verlet, Phys. Rev. 159 (1967) 98 (neighbour lists with a skin);
 ///   Hockney & Eastwood, Computer Simulation Using Particles (1988) (linked cells);
+///   J. M. Owen, J. V. Villumsen, P. R. Shapiro, H. Martel, ApJS 116 (1998) 155 (nested grids of
+///   cells by smoothing length, Spheral's NestedGridNeighbor);
 ///   J. Skilling, AIP Conf. Proc. 707 (2004) 381 (Hilbert curve).
 
 #include "core/Types.hpp"
@@ -55,8 +72,8 @@ namespace detail {
 template <int D>
 struct NeighbourCandidate {
     typename Dim<D>::Vector x;
-    Real sh;  ///< support * h
-    Index j;  ///< particle index
+    Real reach;  ///< (1 + skinFraction) * support * h: the cut-off of its pairs with smaller h
+    Index j;     ///< particle index
 };
 }  // namespace detail
 
@@ -69,22 +86,25 @@ class NeighbourList {
 public:
     using Vector = typename Dim<D>::Vector;
     struct Settings {
-        Real skinFraction = 0.1;        ///< skin = skinFraction * support * max h at build (>= 0)
+        Real skinFraction = 0.1;        ///< skin of pair (i, j) = skinFraction * support * max(h_i, h_j) (>= 0)
         Real maxCellsPerParticle = 8;   ///< dense grid up to this many cells per particle, else hashed
     };
+    /// Grid levels at most (level k: cells of 2^-k the largest cut-off).
+    static constexpr int maxLevels = 16;
 
     NeighbourList() = default;
     explicit NeighbourList(Settings s);
 
     /// Full neighbour lists (both directions; i itself excluded) of every particle i < nOwned among
     /// all particles [0, x.size()) (ghost particles, if any, follow the owned ones). Pair (i, j)
-    /// is listed when |x_i - x_j| < support * max(h_i, h_j) + skin. Built with a cell-linked grid
-    /// (cell size = support * max h + skin), in parallel with OpenMP, neighbours of each i in
-    /// increasing j order (deterministic, thread-count independent).
+    /// is listed when |x_i - x_j| < (1 + skinFraction) * support * max(h_i, h_j). Built on nested
+    /// cell-linked grids, in parallel with OpenMP, neighbours of each i in increasing j order
+    /// (deterministic, thread-count independent).
     void build(const std::vector<Vector>& x, const std::vector<Real>& h, Real support, Index nOwned);
-    /// True when some particle moved more than skin/2 since the last build, or some h grew so that
-    /// support*h exceeds the cut-off margin, or the particle count changed; true before any build.
-    /// Precisely: true unless 2 max|x - x_build| + support * max(h - h_build, 0) <= skin.
+    /// True unless every particle i satisfies 2 (|x_i - x_i(build)| + support * max(h_i - h_i(build), 0))
+    /// <= skinFraction * support * h_i(build) (then every pair within support * max(h_i, h_j) now
+    /// was listed: the header's derivation); true when the particle count changed, a value is
+    /// not finite, or before any build.
     bool needsRebuild(const std::vector<Vector>& x, const std::vector<Real>& h) const;
 
     /// CSR: neighbours of i are neighbours()[offsets()[i] .. offsets()[i+1]).
@@ -102,10 +122,16 @@ public:
     void releaseScratch();
 
     const Settings& settings() const { return settings_; }
-    Real skin() const { return skin_; }             ///< of the last build
     Real support() const { return support_; }       ///< of the last build
-    Real cellSize() const { return grid_.cellSize(); }  ///< of the last build (for spatialOrder)
-    bool hashedGrid() const { return grid_.hashed(); }  ///< the last build used the hashed grid
+    /// (1 + skinFraction) * support of the last build: pair (i, j) listed within reachFactor() * max(h_i, h_j).
+    Real reachFactor() const { return reachFactor_; }
+    /// Cell side of the coarsest level of the last build, the largest cut-off (for spatialOrder).
+    Real cellSize() const { return cellSize_; }
+    int levels() const { return static_cast<int>(levels_.size()); }  ///< occupied grid levels of the last build
+    bool hashedGrid() const;  ///< some level of the last build used the hashed grid
+    /// Candidates the last build tested (distance tests), over the owned particles: the search's
+    /// work; listed pairs / distanceTests() is its yield.
+    std::size_t distanceTests() const { return distanceTests_; }
 
     /// Permutation (new[k] = old[perm[k]]) that orders the particles of each range [begin, end)
     /// by grid cell along a Hilbert curve of cells of size cellSize (increasing old index within
@@ -119,17 +145,29 @@ private:
     Settings settings_;
     Index nOwned_ = 0;
     Real support_ = 0;
-    Real skin_ = 0;
+    Real reachFactor_ = 0;
+    Real cellSize_ = 0;
     bool built_ = false;
     std::size_t builds_ = 0;
+    std::size_t distanceTests_ = 0;
     std::vector<Index> offsets_ = std::vector<Index>(1, 0);
     std::vector<NeighbourIndex> neighbours_;
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
+    /// An occupied grid level of the last build.
+    struct Level {
+        int k = 0;           ///< cells of 2^-k the coarsest
+        Index start = 0;     ///< its particles' first position in sorted_
+        Index firstCell = 0; ///< its first cell in the numbering of all levels' occupied cells
+        CellGrid<D> grid;
+    };
     // Search scratch, kept between builds (freed by releaseScratch).
-    std::vector<detail::NeighbourCandidate<D>> sorted_;            ///< particles in grid order
+    std::vector<detail::NeighbourCandidate<D>> sorted_;    ///< particles, level by level in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
-    CellGrid<D> grid_;
+    std::vector<Level> levels_;
+    std::vector<unsigned char> levelOf_;                   ///< of each particle (several levels only)
+    std::vector<Index> members_;                           ///< particles by level, increasing index
+    std::vector<Vector> levelX_;                           ///< one level's positions, for its grid
     std::vector<ScratchBuffer<NeighbourIndex>> scratch_;   ///< per thread
 };
 
@@ -137,10 +175,11 @@ extern template class NeighbourList<1>;
 extern template class NeighbourList<2>;
 extern template class NeighbourList<3>;
 
-/// O(N^2) reference for the tests: the same criterion, sorted neighbour lists.
+/// O(N^2) reference for the tests: the same criterion, |x_i - x_j| < (1 + skinFraction) support
+/// max(h_i, h_j) (skinFraction 0: the pairs within the support), sorted neighbour lists.
 template <int D>
 std::vector<std::vector<Index>> bruteForceNeighbours(const std::vector<typename Dim<D>::Vector>& x,
-                                                     const std::vector<Real>& h, Real support, Real skin,
+                                                     const std::vector<Real>& h, Real support, Real skinFraction,
                                                      Index nOwned);
 
 /// The pair loop: calls body(i, j) for every listed pair with i < nOwned, parallel over i

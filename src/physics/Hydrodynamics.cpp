@@ -481,8 +481,11 @@ private:
             const Real reach = kernel_.support() * hMax * (1 + list_.settings().skinFraction);
             ghosts_.build(store.vector("x"), n, reach);
         }
-        list_.build(positions(store), withGhosts(h, hAll_, n), kernel_.support(), n);
-        if (!instability_ && !totalLagrangian_) instability_ = watch_.check(list_.offsets(), store.label("neighbours"));
+        const auto& xs = positions(store);
+        const auto& hs = withGhosts(h, hAll_, n);
+        list_.build(xs, hs, kernel_.support(), n);
+        if (!instability_ && !totalLagrangian_)
+            instability_ = watch_.check(list_, xs, hs, kernel_.support(), store.label("neighbours"));
     }
 
     /// Material (set) index of every particle (refreshed when the store changes size) and ghost.

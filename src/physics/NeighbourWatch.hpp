@@ -2,9 +2,12 @@
 #pragma once
 /// Description
 ///   Watches the neighbour count of every particle at each neighbour search for two signs of a
-///   run gone unstable that no field value shows yet:
+///   run gone unstable that no field value shows yet. The count is that of the pairs within the
+///   kernel's support, |x_i - x_j| < support * max(h_i, h_j) (the listed pairs that interact), not
+///   of the listed ones: the list's skin is a choice of speed and changes no result, so it must
+///   not change the diagnosis either.
 ///     - a particle that had neighbours at the previous search and has none now. Between two
-///       searches a particle moves less than the list's skin, so one that had at least
+///       searches a particle moves less than half its skin, so one that had at least
 ///       `lossFraction` of the first search's mean count (and at least 2) cannot lose them all
 ///       in a stable step: its velocity has blown up (a particle shot out of its body);
 ///     - a count that exploded: more than `growthLimit` times the largest count of the first
@@ -17,8 +20,10 @@
 ///
 /// Usage
 ///   NeighbourWatch watch({.growthLimit = 20});
-///   if (auto found = watch.check(list.offsets(), store.label("neighbours"))) ... // after each build
+///   // after each build, with the positions and h the list was built from (ghosts included):
+///   if (auto found = watch.check(list, x, h, kernel.support(), store.label("neighbours"))) ...
 
+#include "neighbours/NeighbourList.hpp"
 #include "physics/Instability.hpp"
 
 #include <cstdint>
@@ -37,17 +42,34 @@ public:
     NeighbourWatch() = default;
     explicit NeighbourWatch(Settings settings);
 
-    /// The counts of a search (CSR `offsets` of the owned particles) against `previous`, the counts
-    /// of the last search, which are then replaced by these. The first search sets the references.
-    std::optional<Instability> check(const std::vector<Index>& offsets, std::vector<std::int64_t>& previous);
+    /// The counts within the support of a search (the owned particles of `list`, built from the
+    /// positions x and smoothing lengths h, ghosts included) against `previous`, the counts of
+    /// the last search, which are then replaced by these. The first search sets the references.
+    template <int D>
+    std::optional<Instability> check(const NeighbourList<D>& list, const std::vector<typename Dim<D>::Vector>& x,
+                                     const std::vector<Real>& h, Real support, std::vector<std::int64_t>& previous);
+    /// The same with the counts given (one per owned particle).
+    std::optional<Instability> check(const std::vector<Index>& counts, std::vector<std::int64_t>& previous);
+
+    /// The pairs within the support, |x_i - x_j| < support * max(h_i, h_j), of each owned particle
+    /// of `list` (x and h those of its build, ghosts included).
+    template <int D>
+    static void countWithinSupport(const NeighbourList<D>& list, const std::vector<typename Dim<D>::Vector>& x,
+                                   const std::vector<Real>& h, Real support, std::vector<Index>& counts);
 
     const Settings& settings() const { return settings_; }
+    /// The counts within the support of the last check.
+    const std::vector<Index>& counts() const { return counts_; }
 
 private:
+    /// The checks on counts_ against previous (then replaced by counts_).
+    std::optional<Instability> evaluate(std::vector<std::int64_t>& previous);
+
     Settings settings_;
     bool first_ = true;
     double firstMean_ = 0;
     Index firstLargest_ = 0;
+    std::vector<Index> counts_;
 };
 
 }  // namespace era

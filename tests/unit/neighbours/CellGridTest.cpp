@@ -105,4 +105,68 @@ TEST(CellGrid, hugeBoxToCellRatioSortsByCoordinatesAndEnlargesCellsOnlyPast2To40
     EXPECT_THROW(grid.build(x, 1.0), Error);
 }
 
+// Lattice grids: cells of side a / 2^k on one origin nest exactly (a point's lattice cell at level
+// k + m, halved m times, is its cell at level k), and a box of cells, narrow or wide (the hashed
+// grid's binary search), holds exactly the particles of its cells.
+template <int D>
+void latticeCases() {
+    using Cell = typename CellGrid<D>::Cell;
+    std::mt19937_64 rng(5 + D);
+    auto x = uniformPoints<D>(2000, rng, 1.0, 0.3);
+    const auto origin = Dim<D>::Vector::Constant(0.1);
+    const Real a = 0.13;
+    auto lattice = [&](const CellGrid<D>& grid, Index i) {
+        Cell c = grid.cellOf(x[i]);
+        for (int d = 0; d < D; ++d) c[d] += grid.firstCell()[d];
+        return c;
+    };
+    for (const Real maxCells : {8.0, 0.0}) {
+        std::vector<CellGrid<D>> levels(4);
+        for (int k = 0; k < 4; ++k) {
+            levels[k].buildOnLattice(x, origin, std::ldexp(a, -2 * k), maxCells);
+            EXPECT_EQ(levels[k].cellSize(), std::ldexp(a, -2 * k));
+            if (maxCells == 0 || k == 0) {
+                EXPECT_EQ(levels[k].hashed(), maxCells == 0) << "level " << k;
+            }
+        }
+        for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
+            const Cell c0 = lattice(levels[0], i);
+            for (int d = 0; d < D; ++d) ASSERT_EQ(c0[d], static_cast<std::int64_t>(std::floor((x[i][d] - 0.1) / a)));
+            for (int k = 1; k < 4; ++k) {
+                const Cell ck = lattice(levels[k], i);
+                for (int d = 0; d < D; ++d) ASSERT_EQ(ck[d] >> (2 * k), c0[d]) << "particle " << i << " level " << k;
+            }
+        }
+        // Boxes of cells around sample particles, 1 to 40 cells wide, partly outside the grid.
+        std::uniform_int_distribution<int> width(0, 20);
+        for (int k = 1; k < 4; ++k) {
+            const CellGrid<D>& grid = levels[k];
+            for (Index i = 0; i < static_cast<Index>(x.size()); i += 97) {
+                Cell lo = grid.cellOf(x[i]), hi = lo;
+                for (int d = 0; d < D; ++d) lo[d] -= width(rng), hi[d] += width(rng);
+                std::vector<Index> got, expected;
+                grid.forEachRangeInBox(lo, hi, [&](Index b, Index e) {
+                    for (Index q = b; q < e; ++q) got.push_back(grid.order()[q]);
+                });
+                for (Index j = 0; j < static_cast<Index>(x.size()); ++j) {
+                    const Cell c = grid.cellOf(x[j]);
+                    bool inside = true;
+                    for (int d = 0; d < D; ++d) inside = inside && c[d] >= lo[d] && c[d] <= hi[d];
+                    if (inside) expected.push_back(j);
+                }
+                std::sort(got.begin(), got.end());
+                ASSERT_EQ(got, expected) << "level " << k << " particle " << i;
+            }
+        }
+    }
+    CellGrid<D> grid;
+    EXPECT_THROW(grid.buildOnLattice(x, Dim<D>::Vector::Constant(0.5), a), Error);  // points below the origin
+    EXPECT_THROW(grid.buildOnLattice(x, origin, 0.0), Error);
+    EXPECT_THROW(grid.buildOnLattice(x, origin, 1e-13), Error);  // past 2^40 cells per side
+}
+
+TEST(CellGrid, latticeLevelsNestAndBoxesHoldExactlyTheirCells1D) { latticeCases<1>(); }
+TEST(CellGrid, latticeLevelsNestAndBoxesHoldExactlyTheirCells2D) { latticeCases<2>(); }
+TEST(CellGrid, latticeLevelsNestAndBoxesHoldExactlyTheirCells3D) { latticeCases<3>(); }
+
 }  // namespace

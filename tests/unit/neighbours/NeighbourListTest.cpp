@@ -2,14 +2,16 @@
 // NeighbourList against the O(N^2) reference, for D = 1, 2, 3.
 #include "NeighbourTestPoints.hpp"
 #include "core/Error.hpp"
+#include "neighbours/CellGrid.hpp"
 #include "neighbours/NeighbourList.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -34,7 +36,7 @@ public:
         EXPECT_EQ(list.offsets().size(), static_cast<std::size_t>(nOwned) + 1);
         EXPECT_EQ(list.offsets().front(), 0);
         EXPECT_EQ(static_cast<std::size_t>(list.offsets().back()), list.neighbours().size());
-        const auto reference = bruteForceNeighbours<D>(x, h, support, list.skin(), nOwned);
+        const auto reference = bruteForceNeighbours<D>(x, h, support, list.settings().skinFraction, nOwned);
         int failures = 0;
         std::size_t total = 0;
         for (Index i = 0; i < nOwned && failures < 5; ++i) {
@@ -60,6 +62,31 @@ public:
     }
 };
 
+/// Distance tests per listed pair the search may take (measured at most 1.91, 4.35, 11.5 in 1D,
+/// 2D, 3D: theListHoldsTheSupportAndItsSkinWhateverTheSpreadOfH).
+constexpr double maxTestsPerPair[3] = {2.2, 5, 13};
+
+/// The former search, for comparison: one grid of the largest cut-off, the skin of the largest h
+/// for every pair. Its listed pairs and distance tests over the owned particles.
+template <int D>
+std::pair<double, double> formerSearch(const Points<D>& x, const std::vector<Real>& h, Real support, Real skinFraction,
+                                       Index nOwned) {
+    const Real hMax = *std::max_element(h.begin(), h.end()), skin = skinFraction * support * hMax;
+    CellGrid<D> grid;
+    grid.build(x, support * hMax + skin);
+    double listed = 0, tests = 0;
+    for (Index i = 0; i < nOwned; ++i)
+        grid.forEachAdjacentRange(grid.cellOf(x[i]), [&](Index b, Index e) {
+            for (Index k = b; k < e; ++k) {
+                const Index j = grid.order()[k];
+                const Real rc = support * std::max(h[i], h[j]) + skin;
+                tests += 1;
+                listed += j != i && (x[j] - x[i]).squaredNorm() < rc * rc;
+            }
+        });
+    return {listed, tests};
+}
+
 using Dims = ::testing::Types<std::integral_constant<int, 1>, std::integral_constant<int, 2>,
                               std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(NeighbourListTest, Dims);
@@ -74,9 +101,10 @@ TYPED_TEST(NeighbourListTest, randomParticlesMatchBruteForceOnDenseAndHashedGrid
     NeighbourList<D> dense;
     dense.build(x, h, TestFixture::support, n);
     EXPECT_FALSE(dense.hashedGrid());
-    EXPECT_DOUBLE_EQ(dense.skin(), 0.1 * TestFixture::support * h[0]);
-    EXPECT_GE(dense.cellSize(), TestFixture::support * h[0] + dense.skin());
-    EXPECT_LT(dense.cellSize(), (TestFixture::support * h[0] + dense.skin()) * (1 + 1e-9));
+    EXPECT_DOUBLE_EQ(dense.reachFactor(), 1.1 * TestFixture::support);
+    EXPECT_EQ(dense.levels(), 1) << "one h: one grid level";
+    EXPECT_GE(dense.cellSize(), dense.reachFactor() * h[0]);
+    EXPECT_LT(dense.cellSize(), dense.reachFactor() * h[0] * (1 + 1e-9));
     const double mean = TestFixture::expectMatchesBruteForce(dense, x, h, n);
     EXPECT_GT(mean, 14);  // ~20 away from the walls
     EXPECT_LT(mean, 21);
@@ -144,7 +172,8 @@ TYPED_TEST(NeighbourListTest, variableSmoothingLengthOverAFactorOfTenMatchesBrut
 
     NeighbourList<D> list;
     list.build(x, h, TestFixture::support, n);
-    EXPECT_DOUBLE_EQ(list.skin(), 0.1 * TestFixture::support * hMax);
+    EXPECT_EQ(list.levels(), 4) << "h over a factor 10: levels 0 to 3";
+    EXPECT_GE(list.cellSize(), list.reachFactor() * hMax);
     const double mean = TestFixture::expectMatchesBruteForce(list, x, h, n);
     EXPECT_GT(mean, 3);
     // The pair criterion uses max(h_i, h_j): a small-h particle lists a large-h one that reaches it.
@@ -196,7 +225,7 @@ TYPED_TEST(NeighbourListTest, particlesExactlyOnCellFacesAndAtTheCutOff) {
         NeighbourList<D> list;
         list.build(x, h, TestFixture::support, n);
         const Real cs = list.cellSize();
-        const Real rc = TestFixture::support * h[0] + list.skin();
+        const Real rc = list.reachFactor() * h[0];
         const auto nCells = static_cast<int>(std::floor(1 / cs));
         std::uniform_int_distribution<int> cell(2, nCells - 1);
         std::vector<std::pair<Index, Index>> faceCrossing;
@@ -272,7 +301,7 @@ TYPED_TEST(NeighbourListTest, needsRebuildAtHalfTheSkinAndWhenHGrows) {
     EXPECT_TRUE(list.needsRebuild(x0, h0)) << "true before any build";
     list.build(x0, h0, TestFixture::support, n);
     EXPECT_FALSE(list.needsRebuild(x0, h0));
-    const Real skin = list.skin();
+    const Real skin = list.settings().skinFraction * TestFixture::support * h0[0];  // every particle's (one h)
     ASSERT_GT(skin, 0);
 
     Vector dir = Vector::Ones().normalized();
@@ -303,21 +332,24 @@ TYPED_TEST(NeighbourListTest, needsRebuildAtHalfTheSkinAndWhenHGrows) {
     EXPECT_GT(needed, 5u * n);
     EXPECT_EQ(covered, needed);
 
-    // h growth: support * dh against the skin.
+    // h growth: 2 support dh against the particle's skin.
     auto h = h0;
-    h[3] = h0[3] + skin * (1 + 1e-6) / TestFixture::support;
+    h[3] = h0[3] + skin * (1 + 1e-6) / (2 * TestFixture::support);
     EXPECT_TRUE(list.needsRebuild(x0, h));
-    h[3] = h0[3] + skin * (1 - 1e-6) / TestFixture::support;
+    h[3] = h0[3] + skin * (1 - 1e-6) / (2 * TestFixture::support);
     EXPECT_FALSE(list.needsRebuild(x0, h));
     h[3] = 0.5 * h0[3];  // shrinking never invalidates the list
     EXPECT_FALSE(list.needsRebuild(x0, h));
-    // Displacement and growth add up: each half of the margin alone is fine, together not.
-    h[3] = h0[3] + 0.6 * skin / TestFixture::support;
+    // Displacement and growth of one particle add up; those of two particles do not.
+    h[3] = h0[3] + 0.3 * skin / TestFixture::support;  // 2 s dh = 0.6 skin
     x = x0;
-    x[9] = x0[9] + 0.25 * skin * dir;
-    EXPECT_FALSE(list.needsRebuild(x0, h));
-    EXPECT_FALSE(list.needsRebuild(x, h0));
+    x[3] = x0[3] + 0.15 * skin * dir;  // 2 (0.15 + 0.3) skin = 0.9 skin
+    EXPECT_FALSE(list.needsRebuild(x, h));
+    x[3] = x0[3] + 0.25 * skin * dir;  // 1.1 skin
     EXPECT_TRUE(list.needsRebuild(x, h));
+    x[3] = x0[3];
+    x[9] = x0[9] + 0.45 * skin * dir;
+    EXPECT_FALSE(list.needsRebuild(x, h));
 
     // Particle count changed; a non-finite position.
     auto fewer = x0;
@@ -326,6 +358,163 @@ TYPED_TEST(NeighbourListTest, needsRebuildAtHalfTheSkinAndWhenHGrows) {
     x = x0;
     x[2][0] = std::nan("");
     EXPECT_TRUE(list.needsRebuild(x, h0));
+}
+
+// Smoothing lengths over a factor F = 8 (the Sod tube's) or 100 (a free end expanding into
+// vacuum): either as an adaptive h makes them, a dense cluster of small h (h / F, about 20
+// neighbours) in a sparse cloud of large h (about 20 neighbours) that leaves the cluster's cube
+// free, or log-uniform over F on uniform particles (the largest cut-off a quarter of the box). The
+// cluster straddles the owned particles and the ghosts (the last third).
+template <int D>
+struct VariedH {
+    Points<D> x;
+    std::vector<Real> h;
+};
+template <int D>
+VariedH<D> variedH(Real factor, bool logUniform, std::mt19937_64& rng, Index n = 3000) {
+    VariedH<D> c;
+    const Real support = 2, reach = 1.1 * support;
+    if (logUniform) {
+        const Real hLarge = 0.25 / reach;
+        c.x = uniformPoints<D>(n, rng);
+        std::uniform_real_distribution<Real> u(0, 1);
+        for (Index i = 0; i < n; ++i) c.h.push_back(hLarge * std::pow(factor, -u(rng)));
+        c.h[11] = hLarge;
+        c.h[12] = hLarge / factor;
+        return c;
+    }
+    const Index nCluster = n / 5, nCloud = n - nCluster;
+    const Real hCloud = cutoffFor<D>(20, nCloud) / reach, hCluster = hCloud / factor;
+    const Real side = std::pow(nCluster * ballVolume<D>(reach * hCluster) / 20, 1.0 / D), lo = 0.4;
+    while (static_cast<Index>(c.x.size()) < nCloud) {
+        const auto p = uniformPoints<D>(1, rng)[0];
+        if ((p.array() < lo || p.array() > lo + side).any()) c.x.push_back(p);
+    }
+    c.h.assign(nCloud, hCloud);
+    const auto cluster = uniformPoints<D>(nCluster, rng, side, lo);
+    const Index at = 2 * n / 3 - nCluster / 2;
+    c.x.insert(c.x.begin() + at, cluster.begin(), cluster.end());
+    c.h.insert(c.h.begin() + at, nCluster, hCluster);
+    return c;
+}
+
+TYPED_TEST(NeighbourListTest, smoothingLengthsOverFactorsOf8And100MatchBruteForceOnTheirGridLevels) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(91 + D);
+    struct Case {
+        Real factor;
+        bool logUniform;
+        int levels;  ///< occupied grid levels: a level holds the reaches within a factor 2 of its cell (with
+                     ///< the rounding margin, the reach of hMax / 8 just misses level 3: on level 2)
+    };
+    for (const Case& k : {Case{8, false, 2}, Case{100, false, 2}, Case{8, true, 3}, Case{100, true, 7}}) {
+        SCOPED_TRACE(testing::Message() << "factor " << k.factor << (k.logUniform ? ", log-uniform" : ", cluster"));
+        const auto c = variedH<D>(k.factor, k.logUniform, rng);
+        const Index n = static_cast<Index>(c.x.size()), nOwned = 2 * n / 3;
+        for (const Real maxCells : {8.0, 0.0}) {  // dense grids where they fit, and every level hashed
+            NeighbourList<D> list({.skinFraction = 0.1, .maxCellsPerParticle = maxCells});
+            list.build(c.x, c.h, TestFixture::support, nOwned);
+            if (maxCells == 0) {
+                EXPECT_TRUE(list.hashedGrid());
+            }
+            EXPECT_EQ(list.levels(), k.levels);
+            const double mean = TestFixture::expectMatchesBruteForce(list, c.x, c.h, nOwned);
+            EXPECT_GT(mean, 3);
+        }
+    }
+}
+
+// The per-pair skin: the list holds about (1 + f)^D times the pairs within the support (measured
+// at most 1.109, 1.223, 1.359 in 1D, 2D, 3D), however the h of the scene vary; and the search on
+// its grid levels tests a bounded number of candidates per listed pair. With one grid of the
+// largest cut-off and the skin of the largest h for every pair (the former search) the cluster
+// with h / 100 listed 2.8, 9.4 and 12.7 times the pairs within the support.
+TYPED_TEST(NeighbourListTest, theListHoldsTheSupportAndItsSkinWhateverTheSpreadOfH) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(101 + D);
+    for (const Real factor : {8.0, 100.0}) {
+        for (const bool logUniform : {false, true}) {
+            SCOPED_TRACE(testing::Message() << "factor " << factor << (logUniform ? ", log-uniform" : ", cluster"));
+            const auto c = variedH<D>(factor, logUniform, rng, 6000);
+            const Index n = static_cast<Index>(c.x.size());
+            NeighbourList<D> list;
+            list.build(c.x, c.h, TestFixture::support, n);
+            const auto within = bruteForceNeighbours<D>(c.x, c.h, TestFixture::support, 0, n);
+            std::size_t inSupport = 0;
+            for (const auto& l : within) inSupport += l.size();
+            const double listed = static_cast<double>(list.neighbours().size());
+            const double ratio = listed / static_cast<double>(inSupport);
+            const double tests = static_cast<double>(list.distanceTests()) / listed;
+            const auto [formerListed, formerTests] = formerSearch<D>(c.x, c.h, TestFixture::support, 0.1, n);
+            std::printf("[ %dD factor %g %s ] listed / in support %.3f, distance tests per listed pair %.2f; "
+                        "the former search: %.3f and %.2f, %.1f times the distance tests\n",
+                        D, factor, logUniform ? "log-uniform" : "cluster", ratio, tests,
+                        formerListed / static_cast<double>(inSupport), formerTests / formerListed,
+                        formerTests / static_cast<double>(list.distanceTests()));
+            EXPECT_LT(ratio, std::pow(1.1, D) * 1.04);
+            EXPECT_GT(ratio, 1.0);
+            EXPECT_LT(tests, maxTestsPerPair[D - 1]);
+            // The former search: more listed pairs (1.17-12.7 times the support's, measured) for
+            // more distance tests (1.3-6.9 times these).
+            EXPECT_GT(formerListed / static_cast<double>(inSupport), ratio);
+            EXPECT_GT(formerTests, 1.2 * static_cast<double>(list.distanceTests()));
+        }
+    }
+}
+
+// needsRebuild is exactly safe with variable h: after every particle moved and grew its h by
+// random shares of just under its budget (2 (d + s dh) = skinFraction s h), every pair within
+// the support now was listed at the build, though some were outside the support at the build;
+// a particle just over its budget asks for a rebuild.
+TYPED_TEST(NeighbourListTest, needsRebuildIsSafeAfterRandomMovesAndGrowthOfVariedH) {
+    constexpr int D = TestFixture::D;
+    using Vector = typename TestFixture::Vector;
+    std::mt19937_64 rng(111 + D);
+    for (const Real factor : {8.0, 100.0}) {
+        SCOPED_TRACE(testing::Message() << "factor " << factor);
+        auto c = variedH<D>(factor, true, rng, 2500);
+        const Index n = static_cast<Index>(c.x.size()), nOwned = 2 * n / 3;
+        const Real s = TestFixture::support, f = 0.2;
+        NeighbourList<D> list({.skinFraction = f});
+        list.build(c.x, c.h, s, nOwned);
+        const auto before = bruteForceNeighbours<D>(c.x, c.h, s, 0, nOwned);
+
+        std::uniform_real_distribution<Real> u(0, 1);
+        std::normal_distribution<Real> g(0, 1);
+        auto x = c.x;
+        auto h = c.h;
+        for (Index i = 0; i < n; ++i) {
+            const Real budget = 0.5 * f * s * c.h[i] * (1 - 1e-9);  // d + s dh
+            const Real share = u(rng);
+            Vector r;
+            for (int d = 0; d < D; ++d) r[d] = g(rng);
+            x[i] = c.x[i] + share * budget * r.normalized();
+            h[i] = c.h[i] + (1 - share) * budget / s;
+        }
+        EXPECT_FALSE(list.needsRebuild(x, h));
+        const auto now = bruteForceNeighbours<D>(x, h, s, 0, nOwned);
+        std::size_t needed = 0, covered = 0, entered = 0;
+        for (Index i = 0; i < nOwned; ++i) {
+            const auto old = listOf(list, i);
+            needed += now[i].size();
+            for (Index j : now[i]) {
+                covered += std::binary_search(old.begin(), old.end(), j);
+                entered += !std::binary_search(before[i].begin(), before[i].end(), j);
+            }
+        }
+        EXPECT_EQ(covered, needed);
+        EXPECT_GT(entered, 0.02 * needed) << "the moves should bring pairs into the support";
+
+        // One particle just over its budget, by its motion or by its growth.
+        auto over = x;
+        over[5] = c.x[5] + 0.5 * f * s * c.h[5] * (1 + 1e-6) * Vector::Ones().normalized();
+        auto hOver = c.h;
+        EXPECT_TRUE(list.needsRebuild(over, hOver));
+        hOver[5] = c.h[5] * (1 + 0.5 * f * (1 + 1e-6));
+        EXPECT_TRUE(list.needsRebuild(c.x, hOver));
+        hOver[5] = c.h[5] * (1 + 0.5 * f * (1 - 1e-6));
+        EXPECT_FALSE(list.needsRebuild(c.x, hOver));
+    }
 }
 
 TYPED_TEST(NeighbourListTest, resultsDoNotDependOnTheThreadCount) {
