@@ -674,6 +674,8 @@ private:
             const Real mass = axisymmetric_ ? m[i] / (2 * std::numbers::pi * radius(x[i], h[i])) : m[i];
             h[i] = eta_ * std::pow(mass / rho[i], 1.0 / D);
         }
+        // The forces take the new h: the list must hold their pairs too (NeighbourList::needsRebuild).
+        if (list_.needsRebuild(positions(store), withGhosts(h, hAll_, n))) buildNeighbours(store);
     }
 
     void forces(ParticleStore<D>& store) {

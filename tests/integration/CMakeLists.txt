@@ -49,6 +49,13 @@ foreach(name reliability badInputCatalogue)
                          LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 600)
 endforeach()
 
+# Toro's left blast in a tube with free ends, to t = 0.012: the neighbour list's skin per pair and
+# the star region against the exact Riemann solution (~5 s)
+add_test(NAME integration.leftBlastFreeEnds
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/leftBlastFreeEnds/checkLeftBlast.py)
+set_tests_properties(integration.leftBlastFreeEnds PROPERTIES
+                     LABELS integration ENVIRONMENT "${eraEnvironment}" TIMEOUT 300)
+
 # The performance benchmark runs (bench/performance -quick: every scene at 1e4 particles, 5 steps,
 # once); its numbers are the docs' (docs/performance.md), not a test's.
 add_test(NAME integration.bench.performanceRuns
