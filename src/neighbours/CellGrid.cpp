@@ -117,7 +117,6 @@ void CellGrid<D>::bin(const std::vector<Vector>& x, const Vector& boxLo, const V
     cellBegin_.assign(1, 0);
     cellStart_.clear();
     table_.clear();
-    occupiedCell_.clear();
     wide_ = false;
     lo_ = origin;
     cellSize_ = cs;
@@ -223,14 +222,12 @@ void CellGrid<D>::bin(const std::vector<Vector>& x, const Vector& boxLo, const V
         std::uint64_t capacity = 16;
         while (capacity < 2 * static_cast<std::uint64_t>(occupied_)) capacity <<= 1;
         table_.assign(capacity, Slot{});
-        occupiedCell_.reserve(static_cast<std::size_t>(occupied_));
         mask_ = capacity - 1;
         for (Index c = 0; c < occupied_; ++c) {
             const Cell cell = cellOf(x[order_[cellBegin_[c]]]);
             std::uint64_t s = hash(cell) & mask_;
             while (table_[s].begin >= 0) s = (s + 1) & mask_;
             table_[s] = Slot{cell, cellBegin_[c], cellBegin_[c + 1]};
-            occupiedCell_.push_back(cell);
         }
     }
     if (wide_) cells_ = {};
@@ -240,7 +237,6 @@ template <int D>
 std::size_t CellGrid<D>::bytes() const {
     return order_.capacity() * sizeof(Index) +
            (cellStart_.capacity() + cellBegin_.capacity()) * sizeof(Index) + table_.capacity() * sizeof(Slot) +
-           occupiedCell_.capacity() * sizeof(Cell) +
            (keys_.capacity() + keyScratch_.capacity()) * sizeof(std::uint64_t) +
            orderScratch_.capacity() * sizeof(Index);
 }

@@ -22,7 +22,9 @@
 ///   firstCell() on that its points occupy. Lattices of sides a / 2^k on one origin nest
 ///   exactly (the cell coordinates of a point at level k are those at level k + 1 halved, in
 ///   floating point too: scaling by 2^k is exact): the levels of NeighbourList.
-///   forEachRangeInBox gives the particles of any box of cells, one range per row of cells.
+///   forEachRangeInBox gives the particles of any box of cells, one range per row of cells
+///   (cost: one look-up per row, dense, or per cell, hashed); occupiedIndex finds a cell's index
+///   among the occupied ones.
 ///
 /// Usage
 ///   CellGrid<2> grid;
@@ -106,6 +108,9 @@ public:
     /// clipped to the grid), one range per row of cells along direction 0.
     template <class F>
     void forEachRangeInBox(Cell lo, Cell hi, F&& f) const;
+    /// Index of cell c (grid coordinates) among the occupied cells (its particles: sorted
+    /// positions cellBegins()[k] .. cellBegins()[k + 1]), or -1 when c is empty or outside the grid.
+    Index occupiedIndex(const Cell& c) const;
 
     std::size_t bytes() const;
     /// Free the sort scratch (cell keys and radix buffers, 24 bytes a particle) until the next build.
@@ -138,12 +143,6 @@ private:
         }
         return key;
     }
-    /// Cells ordered as they are sorted: direction D-1 most significant.
-    static bool before(const Cell& a, const Cell& b) {
-        for (int d = D - 1; d >= 0; --d)
-            if (a[d] != b[d]) return a[d] < b[d];
-        return false;
-    }
     /// The particles of the cells row[0] in [x0, x1] of one row: one range (empty: b >= e).
     std::pair<Index, Index> rowRange(Cell row, std::int64_t x0, std::int64_t x1) const;
     void bin(const std::vector<Vector>& x, const Vector& lo, const Vector& hi, const Vector& origin, Real cellSize,
@@ -169,7 +168,6 @@ private:
     std::vector<Index> cellBegin_;  ///< occupied cells: first sorted position, then n
     std::vector<Index> cellStart_;  ///< dense: nCells + 1 entries
     std::vector<Slot> table_;       ///< hashed: power-of-two open-addressing table
-    std::vector<Cell> occupiedCell_;  ///< hashed: the occupied cells in sorted order (wide rows)
     std::uint64_t mask_ = 0;
     std::vector<std::uint64_t> keys_, keyScratch_;
     std::vector<Index> orderScratch_;
@@ -184,23 +182,33 @@ inline std::pair<Index, Index> CellGrid<D>::rowRange(Cell row, std::int64_t x0, 
         return {cellStart_[rowKey + x0], cellStart_[rowKey + x1 + 1]};
     }
     // Occupied cells of one row are consecutive runs (cells sorted with direction 0 fastest):
-    // one range. Short rows: a hash look-up per cell; long ones: two binary searches.
-    if (x1 - x0 < 8) {
-        Index b = 0, e = -1;
-        for (std::int64_t cx = x0; cx <= x1; ++cx) {
-            row[0] = cx;
-            if (const Slot* s = find(row)) {
-                if (e < 0) b = s->begin;
-                e = s->end;
-            }
+    // one range.
+    Index b = 0, e = -1;
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+        row[0] = cx;
+        if (const Slot* s = find(row)) {
+            if (e < 0) b = s->begin;
+            e = s->end;
         }
-        return {b, e};
     }
-    row[0] = x0;
-    const auto first = std::lower_bound(occupiedCell_.begin(), occupiedCell_.end(), row, before);
-    row[0] = x1 + 1;
-    const auto last = std::lower_bound(first, occupiedCell_.end(), row, before);
-    return {cellBegin_[first - occupiedCell_.begin()], cellBegin_[last - occupiedCell_.begin()]};
+    return {b, e};
+}
+
+template <int D>
+inline Index CellGrid<D>::occupiedIndex(const Cell& c) const {
+    for (int d = 0; d < D; ++d)
+        if (c[d] < 0 || c[d] >= n_[d] || order_.empty()) return -1;
+    Index begin;
+    if (!hashed_) {
+        const std::uint64_t key = linearKey(c);
+        begin = cellStart_[key];
+        if (cellStart_[key + 1] == begin) return -1;
+    } else {
+        const Slot* s = find(c);
+        if (!s) return -1;
+        begin = s->begin;
+    }
+    return std::lower_bound(cellBegin_.begin(), cellBegin_.end() - 1, begin) - cellBegin_.begin();
 }
 
 template <int D>

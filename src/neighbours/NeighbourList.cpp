@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <span>
 
 #include <omp.h>
 
@@ -67,7 +68,9 @@ const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Can
 /// into place, in parallel over i. Threads meet at two barriers only (no ordered hand-over),
 /// which matters when the cores are shared.
 template <int D, class J, class Levels>
-void findNeighbours(const Levels& levels, const std::vector<detail::NeighbourCandidate<D>>& sorted, Index nOwned,
+void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
+                    const std::vector<std::pair<Index, Index>>& pushed,
+                    const std::vector<detail::NeighbourCandidate<D>>& sorted, Index nOwned,
                     std::vector<Index>& offsets, std::vector<NeighbourIndex>& neighbours,
                     std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart,
                     std::size_t& distanceTests) {
@@ -104,31 +107,27 @@ void findNeighbours(const Levels& levels, const std::vector<detail::NeighbourCan
             for (Index k = kb0; k < ke0; ++k) owned = owned || all[k].j < nOwned;
             if (!owned) continue;  // ghosts only: no lists here
 
-            // The cell's lattice coordinates at its level, then the boxes of cells of every level.
+            // Candidates: the 3^D cells around the cell's parent on its own and every coarser
+            // level, and the cells of the finer levels pushed to it (pushedRanges).
             Cell g = la.grid.cellOf(all[kb0].x);
             for (int d = 0; d < D; ++d) g[d] += la.grid.firstCell()[d];
             near.clear();
-            for (const auto& lb : levels) {
+            auto gather = [&](Index kb, Index ke) {
+                const std::size_t at = near.size();
+                near.resize(at + static_cast<std::size_t>(ke - kb));
+                std::copy(all + kb, all + ke, near.data() + at);
+            };
+            for (int b = 0; b <= a; ++b) {
+                const auto& lb = levels[b];
                 Cell lo, hi;
                 for (int d = 0; d < D; ++d) {
-                    if (lb.k <= la.k) {  // coarser: the 3^D cells around the parent
-                        const std::int64_t parent = g[d] >> (la.k - lb.k);
-                        lo[d] = parent - 1;
-                        hi[d] = parent + 1;
-                    } else {  // finer: the cells inside the 3^D neighbourhood
-                        const std::int64_t scale = std::int64_t(1) << (lb.k - la.k);
-                        lo[d] = (g[d] - 1) * scale;
-                        hi[d] = (g[d] + 2) * scale - 1;
-                    }
-                    lo[d] -= lb.grid.firstCell()[d];
-                    hi[d] -= lb.grid.firstCell()[d];
+                    const std::int64_t parent = (g[d] >> (la.k - lb.k)) - lb.grid.firstCell()[d];
+                    lo[d] = parent - 1;
+                    hi[d] = parent + 1;
                 }
-                lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) {
-                    const std::size_t at = near.size();
-                    near.resize(at + static_cast<std::size_t>(ke - kb));
-                    std::copy(all + lb.start + kb, all + lb.start + ke, near.data() + at);
-                });
+                lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) { gather(lb.start + kb, lb.start + ke); });
             }
+            for (Index q = pushedStart[c]; q < pushedStart[c + 1]; ++q) gather(pushed[q].first, pushed[q].second);
             const std::size_t m = near.size();
             const Candidate* cand = mergeRunsByIndex(near, merged, runs);
 
@@ -237,7 +236,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
     support_ = support;
     reachFactor_ = (1 + settings_.skinFraction) * support;
     offsets_.assign(static_cast<std::size_t>(nOwned) + 1, 0);
-    levels_.clear();
+    levelCount_ = 0;
     distanceTests_ = 0;
     if (n == 0) {
         neighbours_.clear();
@@ -290,8 +289,8 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
         for (int k = 0; k <= finest; ++k) {
             const Index begin = levelStart[k], count = levelStart[k + 1] - begin;
             if (count == 0) continue;
-            levels_.emplace_back();
-            Level& level = levels_.back();
+            if (levelCount_ == static_cast<int>(levels_.size())) levels_.emplace_back();
+            Level& level = levels_[levelCount_++];  // grids reused: their scratch stays paged in
             level.k = k;
             level.start = begin;
             level.firstCell = cells;
@@ -312,13 +311,53 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
             }
         }
 
-        findNeighbours<D, NeighbourIndex>(levels_, sorted_, nOwned, offsets_, neighbours_, scratch_, listStart_,
+        pushRanges(cells);
+        findNeighbours<D, NeighbourIndex>(std::span<const Level>(levels_.data(), levelCount_), pushedStart_, pushed_,
+                                          sorted_, nOwned, offsets_, neighbours_, scratch_, listStart_,
                                           distanceTests_);
     }
     x0_.assign(x.begin(), x.end());
     h0_.assign(h.begin(), h.end());
     built_ = true;
     ++builds_;
+}
+
+template <int D>
+void NeighbourList<D>::pushRanges(Index cells) {
+    using Cell = typename CellGrid<D>::Cell;
+    pushedStart_.assign(static_cast<std::size_t>(cells) + 1, 0);
+    pushed_.clear();
+    if (levelCount_ < 2) return;
+    // Each occupied cell of a level, for every coarser level, to the occupied cells there around
+    // its ancestor (their 3^D neighbourhoods hold it): counted, then placed (serial, so the
+    // order is fixed).
+    auto forEachPush = [&](auto&& push) {
+        for (int b = 1; b < levelCount_; ++b) {
+            const Level& lb = levels_[b];
+            const Index* cellBegin = lb.grid.cellBegins().data();
+            for (Index f = 0; f < lb.grid.occupiedCells(); ++f) {
+                const Index kb = lb.start + cellBegin[f], ke = lb.start + cellBegin[f + 1];
+                Cell g = lb.grid.cellOf(sorted_[kb].x);
+                for (int d = 0; d < D; ++d) g[d] += lb.grid.firstCell()[d];
+                for (int a = 0; a < b; ++a) {
+                    const Level& la = levels_[a];
+                    Cell centre;
+                    for (int d = 0; d < D; ++d) centre[d] = (g[d] >> (lb.k - la.k)) - la.grid.firstCell()[d];
+                    for (int o = 0; o < (D == 1 ? 3 : D == 2 ? 9 : 27); ++o) {
+                        Cell cell = centre;
+                        for (int d = 0, code = o; d < D; ++d, code /= 3) cell[d] += code % 3 - 1;
+                        const Index index = la.grid.occupiedIndex(cell);
+                        if (index >= 0) push(la.firstCell + index, kb, ke);
+                    }
+                }
+            }
+        }
+    };
+    forEachPush([&](Index c, Index, Index) { ++pushedStart_[c + 1]; });
+    for (Index c = 0; c < cells; ++c) pushedStart_[c + 1] += pushedStart_[c];
+    pushed_.resize(static_cast<std::size_t>(pushedStart_[cells]));
+    std::vector<Index> at(pushedStart_.begin(), pushedStart_.end() - 1);
+    forEachPush([&](Index c, Index kb, Index ke) { pushed_[at[c]++] = {kb, ke}; });
 }
 
 template <int D>
@@ -341,14 +380,15 @@ bool NeighbourList<D>::needsRebuild(const std::vector<Vector>& x, const std::vec
 
 template <int D>
 bool NeighbourList<D>::hashedGrid() const {
-    return std::any_of(levels_.begin(), levels_.end(), [](const Level& l) { return l.grid.hashed(); });
+    return std::any_of(levels_.begin(), levels_.begin() + levelCount_, [](const Level& l) { return l.grid.hashed(); });
 }
 
 template <int D>
 std::size_t NeighbourList<D>::scratchBytes() const {
     std::size_t bytes = sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) +
                         listStart_.capacity() * sizeof(std::uint64_t) + levelOf_.capacity() +
-                        members_.capacity() * sizeof(Index) + levelX_.capacity() * sizeof(Vector);
+                        members_.capacity() * sizeof(Index) + levelX_.capacity() * sizeof(Vector) +
+                        pushedStart_.capacity() * sizeof(Index) + pushed_.capacity() * sizeof(pushed_[0]);
     for (const auto& b : scratch_) bytes += b.capacity() * sizeof(NeighbourIndex);
     return bytes;
 }
@@ -360,7 +400,10 @@ void NeighbourList<D>::releaseScratch() {
     std::vector<unsigned char>().swap(levelOf_);
     std::vector<Index>().swap(members_);
     std::vector<Vector>().swap(levelX_);
+    std::vector<Index>().swap(pushedStart_);
+    std::vector<std::pair<Index, Index>>().swap(pushed_);
     scratch_.clear();
+    levels_.resize(static_cast<std::size_t>(levelCount_));  // the unused grids whole
     for (auto& level : levels_) level.grid.releaseScratch();
 }
 

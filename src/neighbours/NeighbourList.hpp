@@ -15,11 +15,12 @@
 ///   reach, so a level's reaches lie within a factor 2 (at most 16 levels: h over a factor 2^15).
 ///   The particles of a cell of level a take their candidates from every occupied level b: for
 ///   b <= a (larger h) the 3^D cells of level b around the cell's parent, for b > a (smaller h) the
-///   level-b cells inside the cell's 3^D neighbourhood; the pair's reach is at most the larger
-///   level's cell, so no pair is missed, and a small-h particle never tests the candidates of a
-///   large-h particle's whole cut-off (with h over a factor F, one grid of the largest cut-off
-///   made it test ~F^D times too many). With h within a factor 2 there is one level, the grid of
-///   the single cut-off.
+///   occupied level-b cells inside the cell's 3^D neighbourhood, which each such cell pushes to
+///   the cells around its ancestors before the search (so that no empty fine cell is visited);
+///   the pair's reach is at most the larger level's cell, so no pair is missed, and a small-h
+///   particle never tests the candidates of a large-h particle's whole cut-off (with h over a
+///   factor F, one grid of the largest cut-off made it test ~F^D times too many). With h within a
+///   factor 2 there is one level, the grid of the single cut-off.
 ///
 ///   Build: O(N) parallel binning per level (CellGrid: radix sort by cell, dense or hashed
 ///   cells), then, in parallel over the occupied cells of all levels, the candidates are gathered
@@ -127,7 +128,7 @@ public:
     Real reachFactor() const { return reachFactor_; }
     /// Cell side of the coarsest level of the last build, the largest cut-off (for spatialOrder).
     Real cellSize() const { return cellSize_; }
-    int levels() const { return static_cast<int>(levels_.size()); }  ///< occupied grid levels of the last build
+    int levels() const { return levelCount_; }  ///< occupied grid levels of the last build
     bool hashedGrid() const;  ///< some level of the last build used the hashed grid
     /// Candidates the last build tested (distance tests), over the owned particles: the search's
     /// work; listed pairs / distanceTests() is its yield.
@@ -142,6 +143,9 @@ public:
                                            const std::vector<std::pair<Index, Index>>& ranges, Real cellSize);
 
 private:
+    /// Fill pushedStart_ and pushed_ for the levels of the build (cells: their occupied cells).
+    void pushRanges(Index cells);
+
     Settings settings_;
     Index nOwned_ = 0;
     Real support_ = 0;
@@ -164,10 +168,15 @@ private:
     // Search scratch, kept between builds (freed by releaseScratch).
     std::vector<detail::NeighbourCandidate<D>> sorted_;    ///< particles, level by level in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
-    std::vector<Level> levels_;
+    std::vector<Level> levels_;                            ///< the first levelCount_ in use (the rest kept for reuse)
+    int levelCount_ = 0;
     std::vector<unsigned char> levelOf_;                   ///< of each particle (several levels only)
     std::vector<Index> members_;                           ///< particles by level, increasing index
     std::vector<Vector> levelX_;                           ///< one level's positions, for its grid
+    /// The particles of finer levels a cell takes as candidates: ranges of sorted_, those of
+    /// cell c (numbered over all levels) at pushedStart_[c] .. pushedStart_[c + 1].
+    std::vector<Index> pushedStart_;
+    std::vector<std::pair<Index, Index>> pushed_;
     std::vector<ScratchBuffer<NeighbourIndex>> scratch_;   ///< per thread
 };
 

@@ -137,7 +137,7 @@
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
-///           skin             0.1;          // neighbour-list skin, fraction of the support radius
+///           skin             0.2;          // neighbour-list skin of a pair, fraction of its support radius (3D: 0.1)
 ///           resortInterval   50;           // steps between spatial re-sorts (0: never)
 ///           neighbourGrowthLimit 20;       // stop when a neighbour count exceeds this x the largest
 ///                                          //   at the start (NeighbourWatch; a particle losing all
@@ -218,7 +218,9 @@ public:
             dict.getWordOrDefault("pressureGradient", {"standard", "interface"}, "standard") == "interface";
         balsara_ = dict.getSwitchOrDefault("balsara", false);
         typename NeighbourList<D>::Settings settings;
-        settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), 0.1);
+        settings.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), D == 3 ? 0.1 : 0.2);
+        if (!(settings.skinFraction >= 0) || !std::isfinite(settings.skinFraction))
+            throw Error("skin must be >= 0, a fraction of each pair's support radius", dict.where("skin"));
         list_ = NeighbourList<D>(settings);
         resortInterval_ = dict.getOrDefault<long long>("resortInterval", 50);
         const Real growth = dict.getScalarOrDefault("neighbourGrowthLimit", Dimensions::none(), 20);

@@ -62,7 +62,7 @@ public:
     }
 };
 
-/// Distance tests per listed pair the search may take (measured at most 1.91, 4.35, 11.5 in 1D,
+/// Distance tests per listed pair the search may take (measured at most 1.98, 4.53, 12.1 in 1D,
 /// 2D, 3D: theListHoldsTheSupportAndItsSkinWhateverTheSpreadOfH).
 constexpr double maxTestsPerPair[3] = {2.2, 5, 13};
 
@@ -363,7 +363,8 @@ TYPED_TEST(NeighbourListTest, needsRebuildAtHalfTheSkinAndWhenHGrows) {
 // Smoothing lengths over a factor F = 8 (the Sod tube's) or 100 (a free end expanding into
 // vacuum): either as an adaptive h makes them, a dense cluster of small h (h / F, about 20
 // neighbours) in a sparse cloud of large h (about 20 neighbours) that leaves the cluster's cube
-// free, or log-uniform over F on uniform particles (the largest cut-off a quarter of the box). The
+// free, or log-uniform over F on uniform particles (the largest cut-off a quarter of the box at
+// 3000 particles, and as many neighbours at other counts). The
 // cluster straddles the owned particles and the ghosts (the last third).
 template <int D>
 struct VariedH {
@@ -375,7 +376,7 @@ VariedH<D> variedH(Real factor, bool logUniform, std::mt19937_64& rng, Index n =
     VariedH<D> c;
     const Real support = 2, reach = 1.1 * support;
     if (logUniform) {
-        const Real hLarge = 0.25 / reach;
+        const Real hLarge = 0.25 * std::pow(3000.0 / n, 1.0 / D) / reach;  // the same counts at any n
         c.x = uniformPoints<D>(n, rng);
         std::uniform_real_distribution<Real> u(0, 1);
         for (Index i = 0; i < n; ++i) c.h.push_back(hLarge * std::pow(factor, -u(rng)));
@@ -546,6 +547,19 @@ TYPED_TEST(NeighbourListTest, resultsDoNotDependOnTheThreadCount) {
         EXPECT_EQ(lists[t - 1].offsets(), lists[0].offsets()) << t << " threads";
         EXPECT_EQ(lists[t - 1].neighbours(), lists[0].neighbours()) << t << " threads";
         EXPECT_EQ(orders[t - 1], orders[0]) << t << " threads";
+    }
+
+    // h over a factor 100 on 7 grid levels, past the parallel threshold.
+    const auto c = variedH<D>(100, true, rng, 12000);
+    for (int t = 1; t <= 3; ++t) {
+        omp_set_num_threads(t);
+        lists[t - 1].build(c.x, c.h, TestFixture::support, 10000);
+    }
+    omp_set_num_threads(before);
+    EXPECT_EQ(lists[0].levels(), 7);
+    for (int t = 2; t <= 3; ++t) {
+        EXPECT_EQ(lists[t - 1].offsets(), lists[0].offsets()) << t << " threads, h over a factor 100";
+        EXPECT_EQ(lists[t - 1].neighbours(), lists[0].neighbours()) << t << " threads, h over a factor 100";
     }
 }
 
