@@ -96,6 +96,7 @@ void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
         buffer.clear();
         ScratchBuffer<Candidate> near, merged;  // the candidates of the current cell
         std::vector<std::size_t> runs;
+        std::vector<std::pair<Index, Index>> ranges;
 #pragma omp for schedule(dynamic, 16)
         for (Index c = 0; c < nCells; ++c) {
             int a = nLevels - 1;
@@ -103,19 +104,20 @@ void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
             const auto& la = levels[a];
             const Index* cellBegin = la.grid.cellBegins().data();
             const Index kb0 = la.start + cellBegin[c - la.firstCell], ke0 = la.start + cellBegin[c - la.firstCell + 1];
-            bool owned = false;
-            for (Index k = kb0; k < ke0; ++k) owned = owned || all[k].j < nOwned;
-            if (!owned) continue;  // ghosts only: no lists here
+            Index ownedHere = 0;
+            for (Index k = kb0; k < ke0; ++k) ownedHere += all[k].j < nOwned;
+            if (ownedHere == 0) continue;  // ghosts only: no lists here
 
             // Candidates: the 3^D cells around the cell's parent on its own and every coarser
-            // level, and the cells of the finer levels pushed to it (pushedRanges).
+            // level, and the cells of the finer levels pushed to it (pushedRanges): ranges of
+            // the sorted particles.
             Cell g = la.grid.cellOf(all[kb0].x);
             for (int d = 0; d < D; ++d) g[d] += la.grid.firstCell()[d];
-            near.clear();
+            ranges.clear();
+            std::size_t m = 0;
             auto gather = [&](Index kb, Index ke) {
-                const std::size_t at = near.size();
-                near.resize(at + static_cast<std::size_t>(ke - kb));
-                std::copy(all + kb, all + ke, near.data() + at);
+                ranges.emplace_back(kb, ke);
+                m += static_cast<std::size_t>(ke - kb);
             };
             for (int b = 0; b <= a; ++b) {
                 const auto& lb = levels[b];
@@ -128,8 +130,17 @@ void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
                 lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) { gather(lb.start + kb, lb.start + ke); });
             }
             for (Index q = pushedStart[c]; q < pushedStart[c + 1]; ++q) gather(pushed[q].first, pushed[q].second);
-            const std::size_t m = near.size();
-            const Candidate* cand = mergeRunsByIndex(near, merged, runs);
+            // A cell of several owned particles copies its candidates and sorts them by index once
+            // (each kept list then comes out sorted); one of one or two (the small cells of fine
+            // levels) reads them in place and sorts each kept list.
+            const bool merge = ownedHere > 2;
+            const Candidate* cand = nullptr;
+            if (merge) {
+                near.resize(m);
+                Candidate* to = near.data();
+                for (const auto& [kb, ke] : ranges) to = std::copy(all + kb, all + ke, to);
+                cand = mergeRunsByIndex(near, merged, runs);
+            }
 
             for (Index k = kb0; k < ke0; ++k) {
                 const Index i = all[k].j;
@@ -141,12 +152,20 @@ void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
                 tests += m;
                 J* out = buffer.data() + start;
                 std::size_t count = 0;
-                for (std::size_t q = 0; q < m; ++q) {
-                    // Branch-free: always store the candidate, keep it if it passes.
-                    const Real rc = std::max(reachI, cand[q].reach);
-                    const Real r2 = (cand[q].x - xi).squaredNorm();
-                    out[count] = static_cast<J>(cand[q].j);
-                    count += static_cast<std::size_t>((r2 < rc * rc) & (cand[q].j != i));
+                auto keep = [&](const Candidate* first, const Candidate* last) {
+                    for (const Candidate* q = first; q < last; ++q) {
+                        // Branch-free: always store the candidate, keep it if it passes.
+                        const Real rc = std::max(reachI, q->reach);
+                        const Real r2 = (q->x - xi).squaredNorm();
+                        out[count] = static_cast<J>(q->j);
+                        count += static_cast<std::size_t>((r2 < rc * rc) & (q->j != i));
+                    }
+                };
+                if (merge) {
+                    keep(cand, cand + m);
+                } else {
+                    for (const auto& [kb, ke] : ranges) keep(all + kb, all + ke);
+                    std::sort(out, out + count);
                 }
                 buffer.resize(start + count);
                 offsets[i + 1] = static_cast<Index>(count);
