@@ -25,7 +25,9 @@
 ///   Build: O(N) parallel binning per level (CellGrid: radix sort by cell, dense or hashed
 ///   cells), then, in parallel over the occupied cells of all levels, the candidates are gathered
 ///   once per cell and merged into index order; each particle of the cell keeps those that pass a
-///   branch-free distance test, so its list comes out sorted. Lists go to per-thread scratch and
+///   branch-free distance test, so its list comes out sorted (a cell of one or two owned
+///   particles, as fine levels have, reads the candidates in place and sorts each kept list
+///   instead). Lists go to per-thread scratch and
 ///   are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
 ///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
 ///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
@@ -39,7 +41,9 @@
 ///       2 (d_i + s g_i) <= f s h_i(build)   for every particle i,
 ///   since then the left side is at most (d_i + s g_i) + (d_j + s g_j) <= f s (h_i + h_j)(build) / 2
 ///   <= f s M. needsRebuild() tests exactly that: each particle may move, and grow its support,
-///   by half its own skin (with fixed h: "some particle moved more than half its skin").
+///   by half its own skin (with fixed h: "some particle moved more than half its skin"). A caller
+///   that changes h after the check and before using the list (a variable h updated from the
+///   density) must check again.
 ///
 ///   spatialOrder() sorts particles along a Hilbert curve of cells (Skilling 2004) so that
 ///   particles close in space are close in memory (ParticleStore::permute applies it).
