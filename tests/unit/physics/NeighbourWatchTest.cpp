@@ -74,31 +74,31 @@ TEST(NeighbourWatch, countsThePairsWithinTheSupportNotTheListedOnes) {
     }
     const Real support = 2;
     const auto reference = bruteForceNeighbours<2>(x, h, support, 0, nOwned);
-    std::vector<std::vector<Index>> counts;
+    std::vector<std::vector<Index>> perSkin;
     for (const Real skin : {0.0, 0.1, 0.5}) {
         NeighbourList<2> list({.skinFraction = skin});
         list.build(x, h, support, nOwned);
         std::vector<std::int64_t> previous(nOwned, 0);
         NeighbourWatch watch;
         EXPECT_FALSE(watch.check(list, x, h, support, previous));
-        counts.push_back(watch.counts());
+        perSkin.push_back(watch.counts());
         const auto listed = static_cast<Index>(list.neighbours().size());
-        const Index inSupport = std::accumulate(counts.back().begin(), counts.back().end(), Index(0));
+        const Index inSupport = std::accumulate(perSkin.back().begin(), perSkin.back().end(), Index(0));
         if (skin > 0) {
             EXPECT_GT(listed, inSupport) << "skin " << skin << ": the list holds more than the support";
         } else {
             EXPECT_EQ(listed, inSupport);
         }
     }
-    ASSERT_EQ(counts[0].size(), static_cast<std::size_t>(nOwned));
+    ASSERT_EQ(perSkin[0].size(), static_cast<std::size_t>(nOwned));
     std::size_t within = 0;
     for (Index i = 0; i < nOwned; ++i) {
-        ASSERT_EQ(counts[0][i], static_cast<Index>(reference[i].size())) << "particle " << i;
+        ASSERT_EQ(perSkin[0][i], static_cast<Index>(reference[i].size())) << "particle " << i;
         within += reference[i].size();
     }
     EXPECT_GT(within, 10u * nOwned);
-    EXPECT_EQ(counts[1], counts[0]);
-    EXPECT_EQ(counts[2], counts[0]);
+    EXPECT_EQ(perSkin[1], perSkin[0]);
+    EXPECT_EQ(perSkin[2], perSkin[0]);
 
     // Positions or h that are not the list's are an error.
     NeighbourList<2> list;
