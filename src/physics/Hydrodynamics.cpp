@@ -32,7 +32,7 @@
 ///           smoothingLength  constant;     // constant | variable (then eta)
 ///           energy           compatible;   // compatible | symmetric
 ///           pressureGradient standard;     // standard | interface (large density ratios)
-///           skin             0.1;          // neighbour-list skin, fraction of the support radius
+///           skin             0.2;          // neighbour-list skin of a pair, fraction of its support radius (3D: 0.1)
 ///           resortInterval   50;           // steps between spatial re-sorts (0: never)
 ///           neighbourGrowthLimit 20;       // stop when a neighbour count exceeds this x the largest
 ///                                          //   at the start (NeighbourWatch; a particle losing all
@@ -65,11 +65,14 @@ namespace era {
 namespace {
 
 /// The neighbour list's and re-sorting's settings of the hydrodynamics dictionary.
+/// The skin is a fraction of each pair's support radius: 0.2 in 1D and 2D, 0.1 in 3D (where the
+/// listed pairs, and the memory, grow with the cube of the cut-off; docs/performance.md).
+template <int D>
 PairContextSettings pairSettings(const Dictionary& dict) {
     PairContextSettings s;
-    s.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), s.skinFraction);
-    if (!(s.skinFraction >= 0))
-        throw Error(str() << "skin must not be negative (a fraction of the support radius), not " << s.skinFraction,
+    s.skinFraction = dict.getScalarOrDefault("skin", Dimensions::none(), D == 3 ? 0.1 : 0.2);
+    if (!(s.skinFraction >= 0) || !std::isfinite(s.skinFraction))
+        throw Error(str() << "skin must be >= 0, a fraction of each pair's support radius, not " << s.skinFraction,
                     dict.where("skin"));
     s.resortInterval = dict.getOrDefault<long long>("resortInterval", s.resortInterval);
     if (s.resortInterval < 0)
@@ -119,7 +122,7 @@ public:
           kernelFunction_(KernelFunction::New(dict.getOrDefault<std::string>("kernel", "cubicSpline"),
                                               dict.where("kernel"))),
           kernel_(*kernelFunction_),
-          context_(pairSettings(dict), context.boundaries, context.geometry == "axisymmetric", kernel_.support()),
+          context_(pairSettings<D>(dict), context.boundaries, context.geometry == "axisymmetric", kernel_.support()),
           forces_(forcesOptions<D>(dict, context.geometry == "axisymmetric")),
           maxCo_(context.maxCo) {
         if (!context.materials)
@@ -225,7 +228,11 @@ public:
                     totalLagrangian_->deformationGradients(store);
                 } else {
                     density_->compute(context_, kernel_, store);
-                    updateSmoothingLength(store);
+                    if (variableH_) {
+                        updateSmoothingLength(store);
+                        // the forces take the new h: the list must hold their pairs too
+                        context_.refreshNeighbours(store);
+                    }
                 }
                 break;
             case Stage::equationOfState:

@@ -51,9 +51,11 @@ void PairContext<D>::buildNeighbours(ParticleStore<D>& store) {
         const Real reach = support_ * hMax * (1 + list_.settings().skinFraction);
         ghosts_.build(store.vector("x"), n, reach);
     }
-    list_.build(positions(store), scalar(store, "h"), support_, n);
+    const auto& x = positions(store);
+    const auto& hs = scalar(store, "h");
+    list_.build(x, hs, support_, n);
     if (!instability_ && store.has("neighbours"))
-        instability_ = watch_.check(list_.offsets(), store.label("neighbours"));
+        instability_ = watch_.check(list_, x, hs, support_, store.label("neighbours"));
 }
 
 template <int D>

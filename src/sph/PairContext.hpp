@@ -43,7 +43,7 @@ namespace era {
 
 /// The pair context's neighbour list and re-sorting settings.
 struct PairContextSettings {
-    Real skinFraction = 0.1;          ///< the list's skin, a fraction of the support radius
+    Real skinFraction = 0.2;          ///< the list's skin, a fraction of each pair's support radius
     long long resortInterval = 50;    ///< steps between spatial re-sorts (0: never)
     double growthLimit = 20;          ///< NeighbourWatch
 };
