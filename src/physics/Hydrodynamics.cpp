@@ -41,6 +41,8 @@
 ///           hoopRate         local;        // local | interpolated (r-z: v_r/r of i, or its SPH interpolant)
 ///           stressDivergence standard;     // standard | corrected (Bonet-Lok kernel gradient in the momentum equation)
 ///           formulation      updatedLagrangian;  // updatedLagrangian | totalLagrangian (one elastic body)
+///           vectorLanes      auto;         // auto | off: the pair passes in SIMD lanes where the
+///                                          //   form has them (LanePass), or scalar everywhere
 ///       }
 ///   }
 ///   // constant/materialProperties
@@ -74,6 +76,7 @@ PairContextSettings pairSettings(const Dictionary& dict) {
     s.resortInterval = dict.getOrDefault<long long>("resortInterval", s.resortInterval);
     if (s.resortInterval < 0)
         throw Error("resortInterval must not be negative (0: never re-sort)", dict.where("resortInterval"));
+    s.vectorLanes = dict.getWordOrDefault("vectorLanes", {"auto", "off"}, "auto") == "auto";
     s.growthLimit = dict.getScalarOrDefault("neighbourGrowthLimit", Dimensions::none(), s.growthLimit);
     if (!(s.growthLimit > 1))
         throw Error(str() << "neighbourGrowthLimit must be > 1 (a multiple of the largest neighbour count at the "
@@ -162,7 +165,22 @@ public:
             return settings.empty() ? keyword : keyword + " (" + settings + ")";
         };
         return "kernel " + kernel_.name() + ", density " + withSettings(density_->keyword(), density_->settings()) +
-               ", viscosity " + withSettings(viscosity_->keyword(), viscosity_->settings());
+               ", viscosity " + withSettings(viscosity_->keyword(), viscosity_->settings()) + ", " + pairPass();
+    }
+
+    /// Which passes run in vector lanes (LanePass: the forms that have them), with the
+    /// instruction set the dispatch chose, or "scalar pair pass".
+    std::string pairPass() const {
+        const bool lanes = context_.lanesEnabled() && LanePass<D>::covers(kernel_);
+        const bool density = lanes && density_->keyword() == "summation";
+        // the gas forces: standard divergence, Monaghan-Gingold without the Balsara switch (one
+        // alpha and one beta for every set, else the forces stay scalar)
+        const bool forces = lanes && !solid_ && forces_.options().divergence == StressDivergence::standard &&
+                            viscosity_->keyword() == "monaghanGingold" && viscosity_->settings().empty();
+        if (!density && !forces) return "scalar pair pass";
+        return "vector lanes (" + LanePass<D>::target() + ": " +
+               (density && forces ? "density, forces" : density ? "density; forces scalar" : "forces; density scalar") +
+               ")";
     }
 
     void registerFields(ParticleStore<D>& store, EvolvedFields& evolved) override {

@@ -52,6 +52,7 @@
 ///       correctedDivergence}.
 
 #include "sph/AxisRadius.hpp"
+#include "sph/LanePass.hpp"
 #include "sph/PairPass.hpp"
 #include "sph/SolidStress.hpp"
 
@@ -82,6 +83,10 @@ struct ForcesViews {
     StressDivergence divergence = StressDivergence::standard;
     bool interpolatedHoop = false;
     PressureForm form;
+    /// The vector-lane pass where the form has one (planar gas, standard divergence, a kernel
+    /// with a lane form; ForcesStage decides), else null; the viscosity model takes it where its
+    /// own form has lanes (LanePass).
+    LanePass<D>* lanes = nullptr;
     // fields with ghosts
     const Vector* x = nullptr;
     const Vector* v = nullptr;

@@ -102,6 +102,9 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.drhodt = store.scalar("drhodt").data();
         views.rateMask = density.rateMask(store);
     }
+    // the vector lanes: planar gas, standard divergence, a kernel with a lane form
+    if (!views.rz && !views.solid && views.divergence == StressDivergence::standard && LanePass<D>::covers(kernel))
+        views.lanes = context.lanes(store);
     viscosity.forces(space, kernel, views);
 }
 

@@ -6,7 +6,9 @@
 ///   shears rather than compresses:
 ///       f_i = |div v|_i / (|div v|_i + |curl v|_i + 1e-4 c_i/h_i),   Pi_ij *= (f_i + f_j)/2,
 ///   with the SPH divergence and curl of v (r-z: div v gains v_r/r), a pair pass of its own
-///   before the forces (the field `balsara`).
+///   before the forces (the field `balsara`). Without the switch, and with one alpha and one
+///   beta for every set, the forces run in vector lanes where the forces stage offers them
+///   (ForcesViews::lanes; LaneForces.cpp): one decision a pass.
 ///
 /// Usage
 ///   // constant/sphProperties, hydrodynamics
@@ -19,6 +21,8 @@
 #include "sph/MonaghanGingold.hpp"
 
 #include <Eigen/Geometry>
+
+#include <algorithm>
 
 namespace era {
 
@@ -35,6 +39,8 @@ public:
         for (const auto& set : store.sets()) names.push_back(set.material);
         alpha_ = viscosityCoefficient(names, materials, "alpha", 1);
         beta_ = viscosityCoefficient(names, materials, "beta", 2);
+        uniform_ = !alpha_.empty() && std::ranges::all_of(alpha_, [&](Real a) { return a == alpha_[0]; }) &&
+                   std::ranges::all_of(beta_, [&](Real b) { return b == beta_[0]; });
     }
     void registerFields(ParticleStore<D>& store) override {
         if (balsara_) store.addScalarField("balsara", Dimensions::none(), false, "Balsara switch");
@@ -94,6 +100,13 @@ public:
     }
 
     void forces(const PairSpace<D>& space, const Kernel<D>& kernel, const ForcesViews<D>& views) override {
+        if (!balsara_ && uniform_ && views.lanes) {
+            const typename LanePass<D>::ForcesModel model{views.form.own,      views.form.partner, views.form.selfWork,
+                                                          views.form.pairWork, alpha_[0],          beta_[0]};
+            views.lanes->forces(kernel, views.x, views.h, views.mu, views.v, views.rho, views.p, views.c, model,
+                                {views.a, views.dedt, views.vsig, views.drhodt, views.rateMask});
+            return;
+        }
         if (balsara_)
             runForces(space, kernel, views,
                       MonaghanGingoldPair<true>{alpha_.data(), beta_.data(), views.c, views.rho, views.set, limiter_});
@@ -105,6 +118,7 @@ public:
 private:
     bool balsara_;
     std::vector<Real> alpha_, beta_;
+    bool uniform_ = false;  ///< one alpha and one beta for every set (the vector lanes' form)
     const Real* limiter_ = nullptr;  ///< the switch with the ghosts' values
 };
 

@@ -30,6 +30,7 @@
 #include "sph/Instability.hpp"
 #include "sph/AxisRadius.hpp"
 #include "sph/GhostParticles.hpp"
+#include "sph/LanePass.hpp"
 #include "sph/NeighbourWatch.hpp"
 #include "sph/PairPass.hpp"
 
@@ -46,6 +47,7 @@ struct PairContextSettings {
     Real skinFraction = 0.1;          ///< the list's skin, a fraction of the support radius
     long long resortInterval = 50;    ///< steps between spatial re-sorts (0: never)
     double growthLimit = 20;          ///< NeighbourWatch
+    bool vectorLanes = true;          ///< the vector-lane pass where a form has one (LanePass)
 };
 
 template <int D>
@@ -123,6 +125,16 @@ public:
     /// r-z: 1 / (2 pi r_i) of the owned particles, which turns a ring mass into i's areal weight.
     const std::vector<Real>& arealFactors(const ParticleStore<D>& store);
 
+    /// The vector-lane pass over this list's cluster pairs (refreshed after each rebuild of the
+    /// list), or null where the settings or the geometry leave every pass scalar (`vectorLanes
+    /// off`, 1D, r-z); whether a pass's form has lanes its caller decides (LanePass).
+    LanePass<D>* lanes(const ParticleStore<D>& store) {
+        if (!lanesEnabled()) return nullptr;
+        lanes_.refresh(list_, store.size(), list_.nParticles());
+        return &lanes_;
+    }
+    bool lanesEnabled() const { return settings_.vectorLanes && D >= 2 && !axisymmetric_; }
+
     std::optional<Instability> instability() const { return instability_; }
     /// The neighbour counts of the owned particles at the last search: within the support and in
     /// the list, and the number of builds.
@@ -141,6 +153,7 @@ private:
     std::map<std::string, std::vector<Tensor>> tensorScratch_;
     std::vector<int> setOwned_, setAll_;
     std::vector<Real> muOwned_, muAll_, ringAll_, arealFactor_;
+    LanePass<D> lanes_;
 };
 
 extern template class PairContext<1>;

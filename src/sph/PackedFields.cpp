@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sph/PackedFields.hpp"
+
+#include <algorithm>
+
+namespace era {
+
+template <int D>
+void PackedFields<D>::allocate(Index count) {
+    packed = count;
+    if (count <= allocated) return;
+    auto make = [&](Array& a) { a = hwy::AllocateAligned<Real>(static_cast<std::size_t>(count)); };
+    for (int d = 0; d < D; ++d) {
+        make(x[d]);
+        make(v[d]);
+    }
+    for (Array* a : {&h, &hInv, &m, &rho, &pOverRho, &invRho, &c, &volume}) make(*a);
+    allocated = count;
+}
+
+namespace {
+/// The particle (owned, or ghost of the views) at packed index k, or -1 for a padding entry.
+inline Index sourceOf(const ClusterPairList& L, Index k) {
+    if (k < L.nOwned) return k;
+    if (k < L.ownedPadded) return -1;
+    const Index g = k - L.ownedPadded + L.nOwned;
+    return g < L.nAll ? g : -1;
+}
+}  // namespace
+
+template <int D>
+void PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, const Real* hs, const Real* ms) {
+    allocate(L.packed);
+    Real lo = great, hi = 0;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        if (s >= 0) {
+            for (int d = 0; d < D; ++d) x[d][k] = xs[s][d];
+            h[k] = hs[s];
+            hInv[k] = 1 / hs[s];
+            m[k] = ms[s];
+            lo = std::min(lo, hs[s]);
+            hi = std::max(hi, hs[s]);
+        } else {
+            for (int d = 0; d < D; ++d) x[d][k] = 1e30;
+            h[k] = hInv[k] = 1;
+            m[k] = 0;
+        }
+    }
+    hMin = lo;
+    hMax = hi;
+}
+
+template <int D>
+void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, const Real* rhos, const Real* ps,
+                                 const Real* cs) {
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        if (s >= 0) {
+            const Real inverse = 1 / rhos[s];
+            for (int d = 0; d < D; ++d) v[d][k] = vs[s][d];
+            rho[k] = rhos[s];
+            invRho[k] = inverse;
+            pOverRho[k] = ps[s] * inverse;  // as the scalar body's Own: p_i / rho_i
+            c[k] = cs[s];
+            volume[k] = m[k] * inverse;
+        } else {
+            for (int d = 0; d < D; ++d) v[d][k] = 0;
+            rho[k] = invRho[k] = 1;
+            pOverRho[k] = c[k] = volume[k] = 0;
+        }
+    }
+}
+
+template struct PackedFields<1>;
+template struct PackedFields<2>;
+template struct PackedFields<3>;
+
+}  // namespace era

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Description
+///   The fields the vector-lane bodies read, as one aligned array per component and per
+///   factor (structure of arrays), in the packed order of the cluster-pair list
+///   (ClusterPairList: the owned particles, padding to a multiple of 4, the ghosts, padding),
+///   copied once per evaluation from the ghost-extended views of the pair context: a j-cluster's
+///   4 values of a field are one contiguous load (Páll & Hess, Comput. Phys. Commun. 184 (2013)
+///   2641, section 3.1: the j-cluster data in the layout of the SIMD registers).
+///   Padding entries are dummies far away (x = 1e30), massless, at rest, with h = 1, rho = 1:
+///   a lane holding one never passes the distance test, and its arithmetic stays finite.
+///   Positions (x, h, m: what the density reads) and the forces' fields (v, rho, p/rho, 1/rho,
+///   c, m/rho) are packed separately: the density changes between the two passes.
+
+#include "core/Types.hpp"
+#include "sph/ClusterPairList.hpp"
+
+#include <hwy/aligned_allocator.h>
+
+#include <vector>
+
+namespace era {
+
+template <int D>
+struct PackedFields {
+    using Vector = typename Dim<D>::Vector;
+    using Array = hwy::AlignedFreeUniquePtr<Real[]>;
+    Index packed = 0, allocated = 0;
+    Array x[D], h, hInv, m;                      ///< positions, smoothing lengths and their inverses, pair masses
+    Real hMin = 0, hMax = 0;                     ///< over the particles and ghosts (uniform h: equal)
+    Array v[D], rho, pOverRho, invRho, c, volume;  ///< v, rho, p/rho, 1/rho, c, m/rho
+
+    /// x, h and m (pair masses) of the owned particles then the ghosts (views with ghosts).
+    void packPositions(const ClusterPairList& list, const Vector* x, const Real* h, const Real* m);
+    /// v, rho, p, c (with ghosts) and the factors of the force body; after packPositions.
+    void packForces(const ClusterPairList& list, const Vector* v, const Real* rho, const Real* p, const Real* c);
+
+private:
+    void allocate(Index packed);
+};
+
+extern template struct PackedFields<1>;
+extern template struct PackedFields<2>;
+extern template struct PackedFields<3>;
+
+}  // namespace era
