@@ -10,6 +10,7 @@ void LanePass<D>::refresh(const NeighbourList<D>& list, Index nOwned, Index nAll
     if (builtAt_ == list.builds() && list_.nOwned == nOwned && list_.nAll == nAll && !list_.offsets.empty()) return;
     deriveClusterPairs(list, nOwned, nAll, list_);
     builtAt_ = list.builds();
+    pruned_ = false;
 }
 
 template <int D>
@@ -33,14 +34,17 @@ LaneFields LanePass<D>::views() const {
 template <int D>
 LaneSetup LanePass<D>::prepare(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m) {
     (void)laneTarget();  // the dispatch chooses its target here, before the threads call it
-    packed_.packPositions(list_, x, h, m);
+    const bool moved = packed_.packPositions(list_, x, h, m);
     LaneSetup s;
     s.dim = D;
     s.kernel = laneKernelOf(kernel);
     s.uniformH = packed_.hMin == packed_.hMax;
     s.h = packed_.hMin;
     s.hInv = 1 / packed_.hMin;
-    // the prune at the present positions and h (the same reach test as the lanes')
+    // the prune at the present positions and h (the same reach test as the lanes'), unless
+    // the last still holds (the forces after the density of one evaluation)
+    if (pruned_ && !moved) return s;
+    pruned_ = true;
     LanePruneArgs prune{&list_, views(), s};
     const Index chunk = 256;
 #pragma omp parallel for schedule(static)

@@ -5,7 +5,8 @@
 ///   (Highway, run-time dispatch: one build uses AVX-512 where the processor has it), over the
 ///   cluster pairs of the GROMACS NBNXM scheme (Páll & Hess, Comput. Phys. Commun. 184 (2013)
 ///   2641): ClusterPairList (derived from the particle list at each of its builds), the prune
-///   at each pass (LanePrune.cpp), the packed fields copied at each pass (PackedFields), the
+///   at each evaluation (LanePrune.cpp: again only when a position or an h changed since the
+///   last), the packed fields copied at each pass (PackedFields), the
 ///   bodies (LaneDensity.cpp, LaneForces.cpp) with the kernel in lanes (LaneKernel.hpp).
 ///   Each pair once within blocks of clusterBlockSize particles, the blocks in parallel
 ///   (OpenMP, outside the per-target code): the order of every sum is a function of the
@@ -78,6 +79,7 @@ private:
     LaneFields views() const;
 
     std::size_t builtAt_ = 0;  ///< the particle list's build count the cluster list is of
+    bool pruned_ = false;      ///< the prune holds for the packed positions and h
     ClusterPairList list_;
     PackedFields<D> packed_;
     std::vector<Real> selfTerm_, received_[D + 3];

@@ -6,9 +6,10 @@
 namespace era {
 
 template <int D>
-void PackedFields<D>::allocate(Index count) {
+bool PackedFields<D>::allocate(Index count) {
+    const bool resized = count != packed;
     packed = count;
-    if (count <= allocated) return;
+    if (count <= allocated) return resized;
     auto make = [&](Array& a) { a = hwy::AllocateAligned<Real>(static_cast<std::size_t>(count)); };
     for (int d = 0; d < D; ++d) {
         make(x[d]);
@@ -16,6 +17,7 @@ void PackedFields<D>::allocate(Index count) {
     }
     for (Array* a : {&h, &hInv, &m, &rho, &pOverRho, &invRho, &c, &volume}) make(*a);
     allocated = count;
+    return true;
 }
 
 namespace {
@@ -29,14 +31,19 @@ inline Index sourceOf(const ClusterPairList& L, Index k) {
 }  // namespace
 
 template <int D>
-void PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, const Real* hs, const Real* ms) {
-    allocate(L.packed);
+bool PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, const Real* hs, const Real* ms) {
+    const bool fresh = allocate(L.packed);
     Real lo = great, hi = 0;
-#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
+    bool changed = fresh;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) reduction(|| : changed)
     for (Index k = 0; k < L.packed; ++k) {
         const Index s = sourceOf(L, k);
         if (s >= 0) {
-            for (int d = 0; d < D; ++d) x[d][k] = xs[s][d];
+            for (int d = 0; d < D; ++d) {
+                changed = changed || x[d][k] != xs[s][d];
+                x[d][k] = xs[s][d];
+            }
+            changed = changed || h[k] != hs[s];
             h[k] = hs[s];
             hInv[k] = 1 / hs[s];
             m[k] = ms[s];
@@ -50,6 +57,7 @@ void PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, 
     }
     hMin = lo;
     hMax = hi;
+    return changed;
 }
 
 template <int D>

@@ -30,13 +30,14 @@ struct PackedFields {
     Real hMin = 0, hMax = 0;                     ///< over the particles and ghosts (uniform h: equal)
     Array v[D], rho, pOverRho, invRho, c, volume;  ///< v, rho, p/rho, 1/rho, c, m/rho
 
-    /// x, h and m (pair masses) of the owned particles then the ghosts (views with ghosts).
-    void packPositions(const ClusterPairList& list, const Vector* x, const Real* h, const Real* m);
+    /// x, h and m (pair masses) of the owned particles then the ghosts (views with ghosts);
+    /// true when a position or an h differs from the last packing's (or there was none).
+    bool packPositions(const ClusterPairList& list, const Vector* x, const Real* h, const Real* m);
     /// v, rho, p, c (with ghosts) and the factors of the force body; after packPositions.
     void packForces(const ClusterPairList& list, const Vector* v, const Real* rho, const Real* p, const Real* c);
 
 private:
-    void allocate(Index packed);
+    bool allocate(Index packed);  ///< true when the arrays were (re)made or resized
 };
 
 extern template struct PackedFields<1>;

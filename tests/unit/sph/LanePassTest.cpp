@@ -11,6 +11,7 @@
 #include "kernels/KernelFunction.hpp"
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 #include <omp.h>
 
 #include <cmath>
@@ -159,6 +160,17 @@ TEST(LanePass, the2DLanesAgreeWithTheScalarPass) {
 TEST(LanePass, the3DLanesAgreeWithTheScalarPass) {
     compare<3>(16, false, "wendlandC2", {}, 7);
     compare<3>(16, true, "cubicSpline", {.own = 0, .partner = 1, .selfWork = 0, .pairWork = 0.5}, 8);
+}
+
+TEST(LanePass, everyCompiledInstructionSetAgrees) {
+    // each target the build has and the processor supports (AVX3, AVX2, SSE4, SSSE3, EMU128 here)
+    for (const std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        std::printf("LanePass: target %s\n", LanePass<2>::target().c_str());
+        compare<2>(40, true, "wendlandC2", {}, 10);
+        compare<3>(12, false, "cubicSpline", {}, 11);
+    }
+    hwy::SetSupportedTargetsForTest(0);
 }
 
 TEST(LanePass, theLanesDoNotDependOnTheThreadCount) {
