@@ -39,7 +39,7 @@ struct LaneDensityArgs {
     const ClusterPairList* list = nullptr;
     LaneFields f;
     LaneSetup s;
-    const Real* selfTerm = nullptr;  ///< m_i W(0, h_i) of the owned particles (the table's W0)
+    Real w0 = 0;                     ///< W(0, 1) of the table: the self term is m_i (w0 h_i^-D)
     Real* received = nullptr;        ///< j's shares, list.ownedPadded entries (each block its own range)
     Real* out = nullptr;             ///< the new density of the owned particles
 };

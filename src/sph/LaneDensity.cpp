@@ -83,7 +83,10 @@ void densityBlock(const LaneDensityArgs& a, Index begin, Index end) {
         Tile::sumI(visit.acc, s);
         for (Index m = 0; m < 4 && 4 * I + m < end; ++m) {
             const Index i = 4 * I + m;
-            a.out[i] = a.selfTerm[i] + (s[m] + a.received[i]);
+            const Real hInv = a.f.hInv[i];
+            Real hInvD = hInv * hInv;  // as Kernel::W0: w0 (1/h)^D
+            if constexpr (Dim == 3) hInvD *= hInv;
+            a.out[i] = a.f.m[i] * (a.w0 * hInvD) + (s[m] + a.received[i]);
         }
     }
 }

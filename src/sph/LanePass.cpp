@@ -56,11 +56,8 @@ template <int D>
 void LanePass<D>::density(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m, Real* out) {
     const LaneSetup s = prepare(kernel, x, h, m);
     const Index n = list_.nOwned;
-    selfTerm_.resize(n);
     received_[0].resize(list_.ownedPadded);
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) selfTerm_[i] = m[i] * kernel.W0(h[i]);
-    LaneDensityArgs args{&list_, views(), s, selfTerm_.data(), received_[0].data(), out};
+    LaneDensityArgs args{&list_, views(), s, kernel.W0(1), received_[0].data(), out};
     const Index blockSize = clusterBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
 #pragma omp parallel for schedule(static)
     for (Index b = 0; b < blocks; ++b) laneDensityBlock(args, b * blockSize, std::min(n, (b + 1) * blockSize));

@@ -82,7 +82,7 @@ private:
     bool pruned_ = false;      ///< the prune holds for the packed positions and h
     ClusterPairList list_;
     PackedFields<D> packed_;
-    std::vector<Real> selfTerm_, received_[D + 3];
+    std::vector<Real> received_[D + 3];
 };
 
 extern template class LanePass<1>;  // never covers a kernel: the pair context offers it from 2D

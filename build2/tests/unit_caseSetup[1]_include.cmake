@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt-simd/build2/tests/unit_caseSetup[1]_tests.cmake")
-  include("/work/wt-simd/build2/tests/unit_caseSetup[1]_tests.cmake")
-else()
-  add_test(unit_caseSetup_NOT_BUILT unit_caseSetup_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt-simd/build2/tests/unit_neighbours[1]_tests.cmake")
-  include("/work/wt-simd/build2/tests/unit_neighbours[1]_tests.cmake")
-else()
-  add_test(unit_neighbours_NOT_BUILT unit_neighbours_NOT_BUILT)
-endif()
