@@ -173,8 +173,8 @@ public:
     std::string pairPass() const {
         const bool lanes = context_.lanesEnabled() && LanePass<D>::covers(kernel_);
         const bool density = lanes && density_->keyword() == "summation";
-        // the gas forces: standard divergence, Monaghan-Gingold without the Balsara switch (one
-        // alpha and one beta for every set, else the forces stay scalar)
+        // the gas forces: standard divergence, Monaghan-Gingold without the Balsara switch and
+        // with one alpha and one beta for every set (its settings say when not)
         const bool forces = lanes && !solid_ && forces_.options().divergence == StressDivergence::standard &&
                             viscosity_->keyword() == "monaghanGingold" && viscosity_->settings().empty();
         if (!density && !forces) return "scalar pair pass";

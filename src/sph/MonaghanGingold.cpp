@@ -32,7 +32,11 @@ public:
     using Vector = typename Dim<D>::Vector;
 
     explicit MonaghanGingold(const Dictionary& dict) : balsara_(dict.getSwitchOrDefault("balsara", false)) {}
-    std::string settings() const override { return balsara_ ? "with the Balsara switch" : ""; }
+    /// For the log: the switch, or that the sets' coefficients differ (the forces then stay scalar).
+    std::string settings() const override {
+        if (balsara_) return "with the Balsara switch";
+        return uniform_ || alpha_.empty() ? "" : "alpha and beta per set: scalar forces";
+    }
 
     void initialise(const ParticleStore<D>& store, const Dictionary& materials) override {
         std::vector<std::string> names;
