@@ -15,12 +15,12 @@
 ///   the thread count). It is valid while the particle list is (the distance test in the lanes
 ///   uses the present positions; the list only says which tiles can hold a pair).
 ///
-///   The prune (Páll & Hess's dynamic pruning, section 3.3): `ends[I]` marks the end of I's
-///   entries that still hold a pair within the support at the present positions, kept in
-///   place at the front of I's stretch (pruneClusterPairs, LanePrune.cpp), once per evaluation.
+///   The prune (Páll & Hess's dynamic pruning, section 3.3): of I's built entries, those that
+///   still hold a pair within the support at the present positions are copied, in order, to
+///   the front of I's stretch of `kept`, which ends at `ends[I]` (LanePrune.cpp), once per
+///   evaluation; the visits read `kept`.
 ///
-///   Memory: 4 bytes a cluster pair (about 11 per i-cluster in 2D at 24 neighbours: 11 bytes a
-///   particle, against the particle list's ~100).
+///   Memory: 8 bytes a cluster pair (built and kept), against the particle list's 4 a pair.
 
 #include "core/Types.hpp"
 #include "neighbours/NeighbourList.hpp"
