@@ -105,8 +105,10 @@ public:
 
     void forces(const PairSpace<D>& space, const Kernel<D>& kernel, const ForcesViews<D>& views) override {
         if (!balsara_ && uniform_ && views.lanes) {
-            const typename LanePass<D>::ForcesModel model{views.form.own,      views.form.partner, views.form.selfWork,
-                                                          views.form.pairWork, alpha_[0],          beta_[0]};
+            // the lanes' energy form: selfWork P_i + pairWork (P_i + P_j), from the own and other shares
+            const PressureForm& form = views.form;
+            const typename LanePass<D>::ForcesModel model{form.own, form.partner, form.ownWork - form.otherWork,
+                                                          form.otherWork, alpha_[0], beta_[0]};
             views.lanes->forces(kernel, views.x, views.h, views.mu, views.v, views.rho, views.p, views.c, model,
                                 {views.a, views.dedt, views.vsig, views.drhodt, views.rateMask});
             return;

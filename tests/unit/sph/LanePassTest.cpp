@@ -154,12 +154,12 @@ TEST(LanePass, the2DLanesAgreeWithTheScalarPass) {
     compare<2>(60, false, "wendlandC2", {}, 3);
     compare<2>(60, true, "wendlandC2", {}, 4);
     compare<2>(60, false, "cubicSpline", {}, 5);
-    compare<2>(60, true, "cubicSpline", {.own = 0, .partner = 1, .selfWork = 0, .pairWork = 0.5}, 6);
+    compare<2>(60, true, "cubicSpline", {.own = 0, .partner = 1, .ownWork = 0.5, .otherWork = 0.5}, 6);
 }
 
 TEST(LanePass, the3DLanesAgreeWithTheScalarPass) {
     compare<3>(16, false, "wendlandC2", {}, 7);
-    compare<3>(16, true, "cubicSpline", {.own = 0, .partner = 1, .selfWork = 0, .pairWork = 0.5}, 8);
+    compare<3>(16, true, "cubicSpline", {.own = 0, .partner = 1, .ownWork = 0.5, .otherWork = 0.5}, 8);
 }
 
 TEST(LanePass, everyCompiledInstructionSetAgrees) {
