@@ -70,8 +70,8 @@ void runPairPass(const PairSpace<D>& space, const Kernel<D>& kernelIn, Bodies&&.
     const Real* h = space.h;
 #pragma omp parallel
     {
-        // each thread's own copy of the bodies: their views are then known not to alias what
-        // the pass writes, and stay in registers
+        // each thread's own copy of the bodies: local to the loop, their views need no reload
+        // after the pass's stores
         auto bodyTuple = std::make_tuple(bodies...);
         std::vector<SumsTuple> received(static_cast<std::size_t>(std::min(blockSize, n)));
 #pragma omp for schedule(static)
