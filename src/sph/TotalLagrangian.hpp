@@ -19,11 +19,13 @@
 ///   The reference kernel never sees the current spacing, so there is no tensile instability (no
 ///   artificial stress), but the body keeps its reference neighbours: one body (or bodies bonded
 ///   at set-up), no contact, no boundaries, planar, constant h; not for flow or failure. Its
-///   reference list is not the pair context's: the pair pass does not run it.
+///   reference list is not the pair context's: the pair pass runs its bodies over that list with
+///   the reference positions as the geometry (each pair once, the reference gradient shared).
 
 #include "kernels/Kernel.hpp"
 #include "neighbours/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
+#include "sph/PairPass.hpp"
 #include "sph/SolidStress.hpp"
 
 #include <vector>
@@ -49,8 +51,8 @@ public:
     void forces(ParticleStore<D>& store);
 
 private:
-    bool referenceGradient(const std::vector<Vector>& xRef, const std::vector<Real>& h, Index i, Index j,
-                           Vector& gradW) const;
+    /// The reference positions and their list: the space of every pass.
+    PairSpace<D> referenceSpace(const ParticleStore<D>& store) const;
 
     Kernel<D> kernel_;
     const SolidStress<D>* solid_;
