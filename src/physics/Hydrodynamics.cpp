@@ -176,10 +176,7 @@ public:
     std::string pairPass() const {
         const bool lanes = context_.lanesEnabled() && LanePass<D>::covers(kernel_);
         const bool density = lanes && density_->keyword() == "summation";
-        // the gas forces: standard divergence, Monaghan-Gingold without the Balsara switch and
-        // with one alpha and one beta for every set (its settings say when not)
-        const bool forces = lanes && !solid_ && forces_.options().divergence == StressDivergence::standard &&
-                            viscosity_->keyword() == "monaghanGingold" && viscosity_->settings().empty();
+        const bool forces = forces_.lanesCover(context_, kernel_, *viscosity_, solid_.get());
         if (!density && !forces) return "scalar pair pass";
         return "vector lanes (" + LanePass<D>::target() + ": " +
                (density && forces ? "density, forces" : density ? "density; forces scalar" : "forces; density scalar") +

@@ -46,7 +46,9 @@ public:
     virtual void registerFields(ParticleStore<D>& /*store*/) {}
     /// Before the forces: what the model needs of the whole state (a switch's field).
     virtual void prepare(PairContext<D>& /*context*/, const Kernel<D>& /*kernel*/, ParticleStore<D>& /*store*/) {}
-    /// The forces pass with this model's pair function.
+    /// The model has a form in vector lanes (LanePass), where the forces stage offers them.
+    virtual bool hasLanes() const { return false; }
+    /// The forces pass with this model's pair function (in lanes where views.lanes is set).
     virtual void forces(const PairSpace<D>& space, const Kernel<D>& kernel, const ForcesViews<D>& views) = 0;
 
 private:

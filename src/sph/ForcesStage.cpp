@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/ForcesStage.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace era {
@@ -33,6 +35,18 @@ struct KernelMomentBody {
 };
 
 }  // namespace
+
+template <int D>
+bool ForcesStage<D>::lanesCover(const PairContext<D>& context, const Kernel<D>& kernel,
+                                const ArtificialViscosity<D>& viscosity, const SolidStress<D>* solid) const {
+    const StressDivergence divergence =
+        solid || options_.divergence == StressDivergence::correctedDivergence ? options_.divergence
+                                                                             : StressDivergence::standard;
+    auto laneExponent = [](Real n) { return n == std::floor(n) && n >= 0 && n <= 8; };
+    return context.lanesEnabled() && LanePass<D>::covers(kernel) && viscosity.hasLanes() &&
+           divergence == StressDivergence::standard &&
+           (!solid || std::ranges::all_of(solid->artificialStressExponent(), laneExponent));
+}
 
 template <int D>
 void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, ParticleStore<D>& store,
@@ -102,9 +116,7 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.drhodt = store.scalar("drhodt").data();
         views.rateMask = density.rateMask(store);
     }
-    // the vector lanes: planar gas, standard divergence, a kernel with a lane form
-    if (!views.rz && !views.solid && views.divergence == StressDivergence::standard && LanePass<D>::covers(kernel))
-        views.lanes = context.lanes(store);
+    if (lanesCover(context, kernel, viscosity, solid)) views.lanes = context.lanes(store);
     viscosity.forces(space, kernel, views);
 }
 

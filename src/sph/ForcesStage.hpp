@@ -40,6 +40,13 @@ public:
     explicit ForcesStage(Options options) : options_(options) {}
     const Options& options() const { return options_; }
 
+    /// Whether the forces pass runs in vector lanes (LanePass): the lanes are on in the pair
+    /// context (planar, 2D or 3D, not `vectorLanes off`), the kernel and the viscosity model have
+    /// a lane form, the divergence is standard, and every artificial-stress exponent is an
+    /// integer of 0 to 8. The one place that decides (the log's line asks it too).
+    bool lanesCover(const PairContext<D>& context, const Kernel<D>& kernel, const ArtificialViscosity<D>& viscosity,
+                    const SolidStress<D>* solid) const;
+
     /// dv/dt, de/dt, the signal speed, and where they apply the density rate and the stress rate.
     void run(PairContext<D>& context, const Kernel<D>& kernel, ParticleStore<D>& store, ArtificialViscosity<D>& viscosity,
              const DensityPolicy<D>& density, const SolidStress<D>* solid);

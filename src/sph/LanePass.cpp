@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/LanePass.hpp"
 
+#include "sph/ForcesPass.hpp"
+
 #include <algorithm>
 
 namespace era {
@@ -14,7 +16,7 @@ void LanePass<D>::refresh(const NeighbourList<D>& list, Index nOwned, Index nAll
 }
 
 template <int D>
-LaneFields LanePass<D>::views() const {
+LaneFields LanePass<D>::laneFields() const {
     LaneFields f;
     for (int d = 0; d < D; ++d) {
         f.x[d] = packed_.x[d].get();
@@ -28,6 +30,12 @@ LaneFields LanePass<D>::views() const {
     f.invRho = packed_.invRho.get();
     f.c = packed_.c.get();
     f.volume = packed_.volume.get();
+    for (int q = 0; q < PackedFields<D>::components; ++q) {
+        f.stress[q] = packed_.stress[q].get();
+        f.artificial[q] = packed_.artificial[q].get();
+    }
+    f.wRef = packed_.wRef.get();
+    f.exponent = packed_.exponent.get();
     return f;
 }
 
@@ -45,7 +53,7 @@ LaneSetup LanePass<D>::prepare(const Kernel<D>& kernel, const Vector* x, const R
     // the last still holds (the forces after the density of one evaluation)
     if (pruned_ && !moved) return s;
     pruned_ = true;
-    LanePruneArgs prune{&list_, views(), s};
+    LanePruneArgs prune{&list_, laneFields(), s};
     const Index chunk = 256;
 #pragma omp parallel for schedule(static)
     for (Index I = 0; I < list_.nI; I += chunk) lanePruneRange(prune, I, std::min(list_.nI, I + chunk));
@@ -57,42 +65,62 @@ void LanePass<D>::density(const Kernel<D>& kernel, const Vector* x, const Real* 
     const LaneSetup s = prepare(kernel, x, h, m);
     const Index n = list_.nOwned;
     received_[0].resize(list_.ownedPadded);
-    LaneDensityArgs args{&list_, views(), s, kernel.W0(1), received_[0].data(), out};
+    LaneDensityArgs args{&list_, laneFields(), s, kernel.W0(1), received_[0].data(), out};
     const Index blockSize = clusterBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
 #pragma omp parallel for schedule(static)
     for (Index b = 0; b < blocks; ++b) laneDensityBlock(args, b * blockSize, std::min(n, (b + 1) * blockSize));
 }
 
 template <int D>
-void LanePass<D>::forces(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m, const Vector* v,
-                         const Real* rho, const Real* p, const Real* c, const ForcesModel& model,
-                         const ForcesOutputs& out) {
+void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, const Viscosity& viscosity) {
     static_assert(sizeof(Vector) == D * sizeof(Real), "the lanes write dv/dt as D reals a particle");
-    const LaneSetup s = prepare(kernel, x, h, m);
-    packed_.packForces(list_, v, rho, p, c);
+    static_assert(sizeof(typename Dim<D>::Tensor) == D * D * sizeof(Real), "and gradV as D x D reals");
+    const LaneSetup s = prepare(kernel, views.x, views.h, views.mu);
+    packed_.packForces(list_, views.v, views.rho, views.p, views.c);
     const Index n = list_.nOwned;
     LaneForcesArgs args;
     args.list = &list_;
-    args.f = views();
     args.s = s;
-    args.own = model.own;
-    args.partner = model.partner;
-    args.selfWork = model.selfWork;
-    args.pairWork = model.pairWork;
-    args.alpha = model.alpha;
-    args.beta = model.beta;
-    for (int q = 0; q < D + 3; ++q) {
+    // the lanes' energy form: selfWork P_i + pairWork (P_i + P_j), from the own and other shares
+    args.own = views.form.own;
+    args.partner = views.form.partner;
+    args.selfWork = views.form.ownWork - views.form.otherWork;
+    args.pairWork = views.form.otherWork;
+    const bool uniform = std::ranges::all_of(viscosity.alpha, [&](Real a) { return a == viscosity.alpha[0]; }) &&
+                         std::ranges::all_of(viscosity.beta, [&](Real b) { return b == viscosity.beta[0]; });
+    args.alpha = viscosity.alpha[0];
+    args.beta = viscosity.beta[0];
+    if (!uniform) packed_.packViscosity(list_, views.set, viscosity.alpha.data(), viscosity.beta.data());
+    if (views.solid) {
+        args.material = views.R ? LaneMaterial::artificial : LaneMaterial::solid;
+        packed_.packSolid(list_, views.S, views.R, views.wRef, views.set, views.exponent);
+        gradV_.resize(n);
+        args.gradV = gradV_.data()->data();
+    }
+    args.f = laneFields();
+    if (uniform) args.f.alpha = args.f.beta = nullptr;
+    else {
+        args.f.alpha = packed_.alpha.get();
+        args.f.beta = packed_.beta.get();
+    }
+    const int sums = D + 3 + (views.solid ? D * D : 0);
+    for (int q = 0; q < sums; ++q) {
         received_[q].resize(list_.ownedPadded);
         args.received[q] = received_[q].data();
     }
-    args.a = reinterpret_cast<Real*>(out.a);
-    args.dedt = out.dedt;
-    args.vsig = out.vsig;
-    args.drhodt = out.drhodt;
-    args.rateMask = out.rateMask;
+    args.a = reinterpret_cast<Real*>(views.a);
+    args.dedt = views.dedt;
+    args.vsig = views.vsig;
+    args.drhodt = views.drhodt;
+    args.rateMask = views.rateMask;
     const Index blockSize = clusterBlockSize<D>(n), blocks = (n + blockSize - 1) / blockSize;
+    auto block = views.solid ? laneSolidForcesBlock : laneForcesBlock;
 #pragma omp parallel for schedule(static)
-    for (Index b = 0; b < blocks; ++b) laneForcesBlock(args, b * blockSize, std::min(n, (b + 1) * blockSize));
+    for (Index b = 0; b < blocks; ++b) block(args, b * blockSize, std::min(n, (b + 1) * blockSize));
+    if (!views.solid) return;
+    // the rest of ForcesBody::finish of the planar solid: the stress rate from L (no hoop rate)
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) views.strength->rates(i, gradV_[i], 0, views.S[i], views.dSdt[i], views.epsDot[i]);
 }
 
 template class LanePass<1>;

@@ -15,10 +15,14 @@
 ///   whole clusters and the lanes sum in another order, and the kernel is its polynomial, not
 ///   the table.
 ///
-///   The forms with lanes (the callers decide, once a pass, outside the loop):
+///   The forms with lanes (the callers decide, once a pass, outside the loop; ForcesStage::
+///   lanesCover for the forces):
 ///     density  `summation` (MassSumBody with m_j), planar 2D and 3D
-///     forces   planar 2D and 3D gas, standard divergence, Monaghan-Gingold without the Balsara
-///              switch and with one alpha and one beta for every set, either PressureForm
+///     forces   planar 2D and 3D, standard divergence, Monaghan-Gingold without the Balsara
+///              switch (per-set alpha and beta packed per particle where they differ), either
+///              PressureForm: the gas (LaneForces.cpp) and the solids (LaneSolidForces.cpp:
+///              the deviatoric stress, the artificial stress with integer exponents 1 to 8, the
+///              velocity gradient, whose stress rate SolidStress::rates forms after the lanes)
 ///   with a kernel that has a lane form (wendlandC2, cubicSpline), a uniform or a varying h (a
 ///   varying h takes two kernel evaluations a lane, for the pair means). Everything else, and
 ///   `vectorLanes off` in the hydrodynamics dictionary, runs the scalar pair pass.
@@ -33,28 +37,23 @@
 #include "sph/LaneKernel.hpp"
 #include "sph/PackedFields.hpp"
 
+#include <span>
 #include <string>
 #include <vector>
 
 namespace era {
 
 template <int D>
+struct ForcesViews;
+
+template <int D>
 class LanePass {
 public:
     using Vector = typename Dim<D>::Vector;
 
-    /// The outputs of the forces pass (owned particles): added to, but vsig, which is set.
-    struct ForcesOutputs {
-        Vector* a = nullptr;
-        Real* dedt = nullptr;
-        Real* vsig = nullptr;
-        Real* drhodt = nullptr;          ///< null: no density rate
-        const Real* rateMask = nullptr;  ///< the rate where mask != 0 (null: everywhere)
-    };
-    /// The forces pass's model constants.
-    struct ForcesModel {
-        Real own = 1, partner = 0, selfWork = 1, pairWork = 0;  ///< PressureForm
-        Real alpha = 1, beta = 2;                               ///< Monaghan-Gingold, every set
+    /// The Monaghan-Gingold coefficients of each set.
+    struct Viscosity {
+        std::span<const Real> alpha, beta;
     };
 
     /// The cluster pairs of `list` (nOwned particles, nAll with the ghosts), when it was rebuilt
@@ -67,22 +66,24 @@ public:
 
     /// rho_i = m_i W(0, h_i) + sum_j m_j W(r, h_i) into out (owned); x, h, m with the ghosts.
     void density(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m, Real* out);
-    /// The planar gas forces (LaneForces.cpp); fields with the ghosts, m the pair masses.
-    void forces(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m, const Vector* v,
-                const Real* rho, const Real* p, const Real* c, const ForcesModel& model, const ForcesOutputs& out);
+    /// The planar forces of `views` (its form: gas or solid, standard divergence; views.lanes is
+    /// this pass) with the viscosity's coefficients: dv/dt, de/dt, drho/dt added to, vsig set,
+    /// and for solids dS/dt and the strain rate from the velocity gradient (SolidStress::rates).
+    void forces(const Kernel<D>& kernel, const ForcesViews<D>& views, const Viscosity& viscosity);
 
     /// The instruction set the dispatch chose (Highway's name: "AVX3", "AVX2", ...).
     static std::string target() { return laneTarget(); }
 
 private:
     LaneSetup prepare(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m);
-    LaneFields views() const;
+    LaneFields laneFields() const;
 
     std::size_t builtAt_ = 0;  ///< the particle list's build count the cluster list is of
     bool pruned_ = false;      ///< the prune holds for the packed positions and h
     ClusterPairList list_;
     PackedFields<D> packed_;
-    std::vector<Real> received_[D + 3];
+    std::vector<Real> received_[LaneForcesArgs::maxSums];
+    std::vector<typename Dim<D>::Tensor> gradV_;  ///< the solids' velocity gradients (owned)
 };
 
 extern template class LanePass<1>;  // never covers a kernel: the pair context offers it from 2D

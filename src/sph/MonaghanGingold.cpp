@@ -6,9 +6,9 @@
 ///   shears rather than compresses:
 ///       f_i = |div v|_i / (|div v|_i + |curl v|_i + 1e-4 c_i/h_i),   Pi_ij *= (f_i + f_j)/2,
 ///   with the SPH divergence and curl of v (r-z: div v gains v_r/r), a pair pass of its own
-///   before the forces (the field `balsara`). Without the switch, and with one alpha and one
-///   beta for every set, the forces run in vector lanes where the forces stage offers them
-///   (ForcesViews::lanes; LaneForces.cpp): one decision a pass.
+///   before the forces (the field `balsara`). Without the switch the forces run in vector lanes
+///   where the forces stage offers them (ForcesViews::lanes; LaneForces.cpp, LaneSolidForces.cpp;
+///   the per-set coefficients packed per particle): one decision a pass.
 ///
 /// Usage
 ///   // constant/sphProperties, hydrodynamics
@@ -32,19 +32,15 @@ public:
     using Vector = typename Dim<D>::Vector;
 
     explicit MonaghanGingold(const Dictionary& dict) : balsara_(dict.getSwitchOrDefault("balsara", false)) {}
-    /// For the log: the switch, or that the sets' coefficients differ (the forces then stay scalar).
-    std::string settings() const override {
-        if (balsara_) return "with the Balsara switch";
-        return uniform_ || alpha_.empty() ? "" : "alpha and beta per set: scalar forces";
-    }
+    /// For the log: the switch.
+    std::string settings() const override { return balsara_ ? "with the Balsara switch" : ""; }
+    bool hasLanes() const override { return !balsara_; }
 
     void initialise(const ParticleStore<D>& store, const Dictionary& materials) override {
         std::vector<std::string> names;
         for (const auto& set : store.sets()) names.push_back(set.material);
         alpha_ = viscosityCoefficient(names, materials, "alpha", 1);
         beta_ = viscosityCoefficient(names, materials, "beta", 2);
-        uniform_ = !alpha_.empty() && std::ranges::all_of(alpha_, [&](Real a) { return a == alpha_[0]; }) &&
-                   std::ranges::all_of(beta_, [&](Real b) { return b == beta_[0]; });
     }
     void registerFields(ParticleStore<D>& store) override {
         if (balsara_) store.addScalarField("balsara", Dimensions::none(), false, "Balsara switch");
@@ -104,13 +100,8 @@ public:
     }
 
     void forces(const PairSpace<D>& space, const Kernel<D>& kernel, const ForcesViews<D>& views) override {
-        if (!balsara_ && uniform_ && views.lanes) {
-            // the lanes' energy form: selfWork P_i + pairWork (P_i + P_j), from the own and other shares
-            const PressureForm& form = views.form;
-            const typename LanePass<D>::ForcesModel model{form.own, form.partner, form.ownWork - form.otherWork,
-                                                          form.otherWork, alpha_[0], beta_[0]};
-            views.lanes->forces(kernel, views.x, views.h, views.mu, views.v, views.rho, views.p, views.c, model,
-                                {views.a, views.dedt, views.vsig, views.drhodt, views.rateMask});
+        if (views.lanes) {
+            views.lanes->forces(kernel, views, {alpha_, beta_});
             return;
         }
         if (balsara_)
@@ -124,7 +115,6 @@ public:
 private:
     bool balsara_;
     std::vector<Real> alpha_, beta_;
-    bool uniform_ = false;  ///< one alpha and one beta for every set (the vector lanes' form)
     const Real* limiter_ = nullptr;  ///< the switch with the ghosts' values
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/PackedFields.hpp"
 
+#include "sph/LaneArgs.hpp"
+
 #include <algorithm>
 
 namespace era {
@@ -78,6 +80,48 @@ void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, con
             for (int d = 0; d < D; ++d) v[d][k] = 0;
             rho[k] = invRho[k] = 1;
             pOverRho[k] = c[k] = volume[k] = 0;
+        }
+    }
+}
+
+template <int D>
+void PackedFields<D>::fit(std::initializer_list<std::span<Array>> group, Index& capacity) {
+    if (packed <= capacity) return;
+    for (std::span<Array> arrays : group)
+        for (Array& a : arrays) a = hwy::AllocateAligned<Real>(static_cast<std::size_t>(packed));
+    capacity = packed;
+}
+
+template <int D>
+void PackedFields<D>::packViscosity(const ClusterPairList& L, const int* set, const Real* alphaOfSet,
+                                    const Real* betaOfSet) {
+    fit({std::span(&alpha, 1), std::span(&beta, 1)}, viscosityAllocated_);
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        alpha[k] = s >= 0 ? alphaOfSet[set[s]] : 0;
+        beta[k] = s >= 0 ? betaOfSet[set[s]] : 0;
+    }
+}
+
+template <int D>
+void PackedFields<D>::packSolid(const ClusterPairList& L, const Tensor* S, const Tensor* R, const Real* wRefs,
+                                const int* set, const Real* exponentOfSet) {
+    fit({std::span(stress)}, stressAllocated_);
+    if (R) fit({std::span(artificial), std::span(&wRef, 1), std::span(&exponent, 1)}, artificialAllocated_);
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        const Real squared = invRho[k] * invRho[k];  // as the scalar body: S (1/rho^2)
+        for (int a = 0; a < D; ++a)
+            for (int b = a; b < D; ++b) {
+                const int q = symmetricIndex(D, a, b);
+                stress[q][k] = s >= 0 ? S[s](a, b) * squared : 0;
+                if (R) artificial[q][k] = s >= 0 ? R[s](a, b) : 0;
+            }
+        if (R) {
+            wRef[k] = s >= 0 ? wRefs[s] : 1;
+            exponent[k] = s >= 0 ? exponentOfSet[set[s]] : 0;
         }
     }
 }
