@@ -71,6 +71,9 @@ public:
     /// and for solids dS/dt and the strain rate from the velocity gradient (SolidStress::rates).
     void forces(const Kernel<D>& kernel, const ForcesViews<D>& views, const Viscosity& viscosity);
 
+    /// The solids' velocity gradients L_i of the last forces pass (owned particles).
+    const std::vector<typename Dim<D>::Tensor>& velocityGradients() const { return gradV_; }
+
     /// The instruction set the dispatch chose (Highway's name: "AVX3", "AVX2", ...).
     static std::string target() { return laneTarget(); }
 
