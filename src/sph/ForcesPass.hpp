@@ -105,7 +105,7 @@ struct ForcesViews {
     // solids, with ghosts
     const Tensor* S = nullptr;
     const Tensor* R = nullptr;     ///< artificial stress (read only where a pair's exponent > 0)
-    const Real* wRef = nullptr;
+    const Real* wRef = nullptr;      ///< W(dp), with ghosts (the scalar pass; the lanes form their own)
     const Real* exponent = nullptr;  ///< per set, 0 where the material has no artificial stress
     const Tensor* correction = nullptr;  ///< correctedDivergence: C_i
     const SolidStress<D>* strength = nullptr;

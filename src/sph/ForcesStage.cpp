@@ -92,14 +92,17 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.toAreal = arealAll_.data();
         views.hoopOf = hoopAll_.data();
     }
+    const bool lanes = lanesCover(context, kernel, viscosity, solid);
     if (solid) {
         views.strength = solid;
         views.S = context.tensor(store, "S").data();
         views.exponent = solid->artificialStressExponent().data();
         if (solid->artificialStress()) {
             views.R = context.tensor(store, "artificialStress").data();
-            solid->referenceKernel(store, mu, kernel, wRefOwned_);
-            views.wRef = context.extend(wRefOwned_, wRefAll_, n).data();
+            if (!lanes) {  // the lanes form W(dp) as they pack
+                solid->referenceKernel(store, mu, kernel, wRefOwned_);
+                views.wRef = context.extend(wRefOwned_, wRefAll_, n).data();
+            }
         }
         views.dSdt = store.tensor("dSdt").data();
         views.epsDot = store.scalar("epsDot").data();
@@ -116,7 +119,7 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.drhodt = store.scalar("drhodt").data();
         views.rateMask = density.rateMask(store);
     }
-    if (lanesCover(context, kernel, viscosity, solid)) views.lanes = context.lanes(store);
+    if (lanes) views.lanes = context.lanes(store);
     viscosity.forces(space, kernel, views);
 }
 

@@ -20,7 +20,8 @@ struct LaneFields {
     const Real* m = nullptr;
     const Real* v[3] = {};
     const Real* rho = nullptr;
-    const Real* pOverRho = nullptr;
+    const Real* ownPressure = nullptr;      ///< own p/rho^2: P_i = ownPressure_i + partnerPressure_i / rho_j
+    const Real* partnerPressure = nullptr;  ///< partner p/rho (PressureForm)
     const Real* invRho = nullptr;
     const Real* c = nullptr;
     const Real* volume = nullptr;
@@ -74,7 +75,7 @@ struct LaneForcesArgs {
     LaneFields f;
     LaneSetup s;
     LaneMaterial material = LaneMaterial::gas;
-    Real own = 1, partner = 0, selfWork = 1, pairWork = 0;  ///< PressureForm
+    Real selfWork = 1, pairWork = 0;  ///< PressureForm: ownWork - otherWork, otherWork (P_i: packed)
     Real alpha = 1, beta = 2;     ///< Monaghan-Gingold where one for every set (f.alpha null)
     Real* received[maxSums] = {};  ///< j's shares: a (dim components), de, drho, max -mu, gradV
     Real* a = nullptr;            ///< dv/dt (dim components a particle), added to

@@ -46,7 +46,7 @@ struct GasForces {
         const DF d;
         const PairLanes<Dim> p = pairGeometry<Form, Dim, Uniform>(a, i, j);
         const ViscousLanes viscous = viscousLanes<Dim, Uniform, PerSet>(a, p, i, j);
-        const PressureLanes t = pressureLanes(a, i, j);
+        const PressureLanes t = pressureLanes(i, j);
         const VF sum = hn::Add(t.termI, t.termJ);
         const VF scale = hn::Add(sum, viscous.Pi);
         const VF shared = hn::MulAdd(hn::Set(d, a.pairWork), sum, hn::Mul(hn::Set(d, 0.5), viscous.Pi));

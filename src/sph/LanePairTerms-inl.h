@@ -24,7 +24,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 /// One side's gas fields in lanes (alpha, beta: the per-set viscosity coefficients, PerSet only).
 template <int Dim>
 struct GasSide {
-    VF x[Dim], v[Dim], h, hInv, m, rho, pOverRho, invRho, c, volume, alpha, beta;
+    VF x[Dim], v[Dim], h, hInv, m, rho, ownPressure, partnerPressure, invRho, c, volume, alpha, beta;
 };
 
 /// Side s from the packed fields through load(const Real*) -> VF (an i or a j cluster's lanes).
@@ -44,7 +44,8 @@ HWY_INLINE void loadGas(const LaneForcesArgs& a, Load&& load, GasSide<Dim>& s) {
     }
     s.m = load(a.f.m);
     s.rho = load(a.f.rho);
-    s.pOverRho = load(a.f.pOverRho);
+    s.ownPressure = load(a.f.ownPressure);
+    s.partnerPressure = load(a.f.partnerPressure);
     s.invRho = load(a.f.invRho);
     s.c = load(a.f.c);
     s.volume = load(a.f.volume);
@@ -140,17 +141,15 @@ HWY_INLINE ViscousLanes viscousLanes(const LaneForcesArgs& a, const PairLanes<Di
     return out;
 }
 
-/// The pressure form's terms P_i = p_i/rho_i (own/rho_i + partner/rho_j) and P_j (PressureForm).
+/// The pressure form's terms P_i = p_i/rho_i (own/rho_i + partner/rho_j) and P_j (PressureForm),
+/// from the packed own p/rho^2 and partner p/rho.
 struct PressureLanes {
     VF termI, termJ;
 };
 
 template <int Dim>
-HWY_INLINE PressureLanes pressureLanes(const LaneForcesArgs& a, const GasSide<Dim>& i, const GasSide<Dim>& j) {
-    const DF d;
-    const VF own = hn::Set(d, a.own), partner = hn::Set(d, a.partner);
-    return {hn::Mul(i.pOverRho, hn::MulAdd(own, i.invRho, hn::Mul(partner, j.invRho))),
-            hn::Mul(j.pOverRho, hn::MulAdd(own, j.invRho, hn::Mul(partner, i.invRho)))};
+HWY_INLINE PressureLanes pressureLanes(const GasSide<Dim>& i, const GasSide<Dim>& j) {
+    return {hn::MulAdd(i.partnerPressure, j.invRho, i.ownPressure), hn::MulAdd(j.partnerPressure, i.invRho, j.ownPressure)};
 }
 
 }  // namespace HWY_NAMESPACE

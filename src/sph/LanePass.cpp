@@ -26,7 +26,8 @@ LaneFields LanePass<D>::laneFields() const {
     f.hInv = packed_.hInv.get();
     f.m = packed_.m.get();
     f.rho = packed_.rho.get();
-    f.pOverRho = packed_.pOverRho.get();
+    f.ownPressure = packed_.ownPressure.get();
+    f.partnerPressure = packed_.partnerPressure.get();
     f.invRho = packed_.invRho.get();
     f.c = packed_.c.get();
     f.volume = packed_.volume.get();
@@ -76,14 +77,12 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     static_assert(sizeof(Vector) == D * sizeof(Real), "the lanes write dv/dt as D reals a particle");
     static_assert(sizeof(typename Dim<D>::Tensor) == D * D * sizeof(Real), "and gradV as D x D reals");
     const LaneSetup s = prepare(kernel, views.x, views.h, views.mu);
-    packed_.packForces(list_, views.v, views.rho, views.p, views.c);
+    packed_.packForces(list_, views.v, views.rho, views.p, views.c, views.form.own, views.form.partner);
     const Index n = list_.nOwned;
     LaneForcesArgs args;
     args.list = &list_;
     args.s = s;
     // the lanes' energy form: selfWork P_i + pairWork (P_i + P_j), from the own and other shares
-    args.own = views.form.own;
-    args.partner = views.form.partner;
     args.selfWork = views.form.ownWork - views.form.otherWork;
     args.pairWork = views.form.otherWork;
     const bool uniform = std::ranges::all_of(viscosity.alpha, [&](Real a) { return a == viscosity.alpha[0]; }) &&
@@ -93,7 +92,7 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     if (!uniform) packed_.packViscosity(list_, views.set, viscosity.alpha.data(), viscosity.beta.data());
     if (views.solid) {
         args.material = views.R ? LaneMaterial::artificial : LaneMaterial::solid;
-        packed_.packSolid(list_, views.S, views.R, views.wRef, views.set, views.exponent);
+        packed_.packSolid(list_, views.S, views.R, kernel, views.set, views.exponent);
         gradV_.resize(n);
         args.gradV = gradV_.data()->data();
     }

@@ -105,7 +105,7 @@ struct SolidForces {
             workI = hn::MulAdd(p.dv[r], forceI[r], workI);
             workJ = hn::MulAdd(p.dv[r], forceJ[r], workJ);
         }
-        const PressureLanes t = pressureLanes(a, i, j);
+        const PressureLanes t = pressureLanes(i, j);
         const VF sum = hn::Add(t.termI, t.termJ);
         const VF scale = hn::Add(sum, viscous.Pi);
         // the pair's force on i per unit m_j: (T_i + T_j) g - (P_i + P_j + Pi_ij) g

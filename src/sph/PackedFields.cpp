@@ -4,6 +4,7 @@
 #include "sph/LaneArgs.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace era {
 
@@ -17,7 +18,7 @@ bool PackedFields<D>::allocate(Index count) {
         make(x[d]);
         make(v[d]);
     }
-    for (Array* a : {&h, &hInv, &m, &rho, &pOverRho, &invRho, &c, &volume}) make(*a);
+    for (Array* a : {&h, &hInv, &m, &rho, &ownPressure, &partnerPressure, &invRho, &c, &volume}) make(*a);
     allocated = count;
     return true;
 }
@@ -64,7 +65,7 @@ bool PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, 
 
 template <int D>
 void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, const Real* rhos, const Real* ps,
-                                 const Real* cs) {
+                                 const Real* cs, Real own, Real partner) {
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < L.packed; ++k) {
         const Index s = sourceOf(L, k);
@@ -73,13 +74,16 @@ void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, con
             for (int d = 0; d < D; ++d) v[d][k] = vs[s][d];
             rho[k] = rhos[s];
             invRho[k] = inverse;
-            pOverRho[k] = ps[s] * inverse;  // as the scalar body's Own: p_i / rho_i
+            // as the scalar body: P_i = (p_i / rho_i) (own / rho_i + partner / rho_j)
+            const Real pressure = ps[s] * inverse;
+            ownPressure[k] = pressure * (own * inverse);
+            partnerPressure[k] = pressure * partner;
             c[k] = cs[s];
             volume[k] = m[k] * inverse;
         } else {
             for (int d = 0; d < D; ++d) v[d][k] = 0;
             rho[k] = invRho[k] = 1;
-            pOverRho[k] = c[k] = volume[k] = 0;
+            ownPressure[k] = partnerPressure[k] = c[k] = volume[k] = 0;
         }
     }
 }
@@ -105,7 +109,7 @@ void PackedFields<D>::packViscosity(const ClusterPairList& L, const int* set, co
 }
 
 template <int D>
-void PackedFields<D>::packSolid(const ClusterPairList& L, const Tensor* S, const Tensor* R, const Real* wRefs,
+void PackedFields<D>::packSolid(const ClusterPairList& L, const Tensor* S, const Tensor* R, const Kernel<D>& kernel,
                                 const int* set, const Real* exponentOfSet) {
     fit({std::span(stress)}, stressAllocated_);
     if (R) fit({std::span(artificial), std::span(&wRef, 1), std::span(&exponent, 1)}, artificialAllocated_);
@@ -120,7 +124,8 @@ void PackedFields<D>::packSolid(const ClusterPairList& L, const Tensor* S, const
                 if (R) artificial[q][k] = s >= 0 ? R[s](a, b) : 0;
             }
         if (R) {
-            wRef[k] = s >= 0 ? wRefs[s] : 1;
+            const Real spacing = D == 1 ? volume[k] : D == 2 ? std::sqrt(volume[k]) : std::cbrt(volume[k]);
+            wRef[k] = s >= 0 ? kernel.W(spacing, h[k]) : 1;
             exponent[k] = s >= 0 ? exponentOfSet[set[s]] : 0;
         }
     }

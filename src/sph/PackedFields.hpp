@@ -9,12 +9,13 @@
 ///   2641, section 3.1: the j-cluster data in the layout of the SIMD registers).
 ///   Padding entries are dummies far away (x = 1e30), massless, at rest, with h = 1, rho = 1:
 ///   a lane holding one never passes the distance test, and its arithmetic stays finite.
-///   Positions (x, h, m: what the density reads) and the forces' fields (v, rho, p/rho, 1/rho,
-///   c, m/rho) are packed separately: the density changes between the two passes. The per-set
+///   Positions (x, h, m: what the density reads) and the forces' fields (v, rho, 1/rho, c, m/rho,
+///   the pressure form's two factors of P_i) are packed separately: the density changes between the two passes. The per-set
 ///   viscosity coefficients and the solids' fields (S/rho^2 and R as their symmetric components,
 ///   W(dp), the artificial-stress exponent) are allocated only for the scenes that pack them.
 
 #include "core/Types.hpp"
+#include "kernels/Kernel.hpp"
 #include "sph/ClusterPairList.hpp"
 
 #include <hwy/aligned_allocator.h>
@@ -34,7 +35,8 @@ struct PackedFields {
     Index packed = 0, allocated = 0;
     Array x[D], h, hInv, m;                      ///< positions, smoothing lengths and their inverses, pair masses
     Real hMin = 0, hMax = 0;                     ///< over the particles and ghosts (uniform h: equal)
-    Array v[D], rho, pOverRho, invRho, c, volume;  ///< v, rho, p/rho, 1/rho, c, m/rho
+    Array v[D], rho, invRho, c, volume;            ///< v, rho, 1/rho, c, m/rho
+    Array ownPressure, partnerPressure;            ///< own p/rho^2, partner p/rho (PressureForm)
     Array alpha, beta;                              ///< per-set viscosity coefficients (packViscosity)
     Array stress[components];                       ///< S/rho^2 (packSolid)
     Array artificial[components], wRef, exponent;   ///< R, W(dp), n (packSolid with R)
@@ -42,14 +44,17 @@ struct PackedFields {
     /// x, h and m (pair masses) of the owned particles then the ghosts (views with ghosts);
     /// true when a position or an h differs from the last packing's (or there was none).
     bool packPositions(const ClusterPairList& list, const Vector* x, const Real* h, const Real* m);
-    /// v, rho, p, c (with ghosts) and the factors of the force body; after packPositions.
-    void packForces(const ClusterPairList& list, const Vector* v, const Real* rho, const Real* p, const Real* c);
+    /// v, rho, p, c (with ghosts) and the factors of the force body with the pressure form's
+    /// shares `own`, `partner`; after packPositions.
+    void packForces(const ClusterPairList& list, const Vector* v, const Real* rho, const Real* p, const Real* c,
+                    Real own, Real partner);
     /// alpha and beta of each particle's set (`set` with ghosts, the coefficients per set).
     void packViscosity(const ClusterPairList& list, const int* set, const Real* alphaOfSet, const Real* betaOfSet);
-    /// S/rho^2 (S with ghosts), and where R is given (with ghosts) R, wRef (with ghosts) and the
-    /// exponent of each particle's set; after packForces (1/rho).
-    void packSolid(const ClusterPairList& list, const Tensor* S, const Tensor* R, const Real* wRef, const int* set,
-                   const Real* exponentOfSet);
+    /// S/rho^2 (S with ghosts), and where R is given (with ghosts) R, the exponent of each
+    /// particle's set and W(dp) = W((m/rho)^(1/D), h) of `kernel` (SolidStress::referenceKernel);
+    /// after packForces (1/rho, m/rho).
+    void packSolid(const ClusterPairList& list, const Tensor* S, const Tensor* R, const Kernel<D>& kernel,
+                   const int* set, const Real* exponentOfSet);
 
 private:
     bool allocate(Index packed);  ///< true when the arrays were (re)made or resized

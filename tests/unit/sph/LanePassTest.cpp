@@ -163,7 +163,9 @@ Outputs<D> run(LaneScene<D>& scene, const std::string& kernelName, bool lanes, P
     out.dedt = store.scalar("dedt");
     out.vsig = store.scalar("vsig");
     out.drhodt = store.scalar("drhodt");
-    if (lanes) EXPECT_TRUE(forces.lanesCover(context, kernel, *viscosity, scene.solid.get()));
+    if (lanes) {
+        EXPECT_TRUE(forces.lanesCover(context, kernel, *viscosity, scene.solid.get()));
+    }
     if (scene.solid) {
         out.dSdt = store.tensor("dSdt");
         out.epsDot = store.scalar("epsDot");
