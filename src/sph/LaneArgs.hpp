@@ -77,15 +77,14 @@ struct LaneForcesArgs {
     LaneMaterial material = LaneMaterial::gas;
     Real selfWork = 1, pairWork = 0;  ///< PressureForm: ownWork - otherWork, otherWork (P_i: packed)
     Real alpha = 1, beta = 2;     ///< Monaghan-Gingold where one for every set (f.alpha null)
-    Real* received[maxSums] = {};  ///< j's shares: a (dim components), de, drho, max -mu, gradV
+    Real* received[maxSums] = {};  ///< j's shares: a (dim components), de, drho, max -mu, L
     Real* a = nullptr;            ///< dv/dt (dim components a particle), added to
     Real* dedt = nullptr;         ///< added to
     Real* vsig = nullptr;         ///< set
     Real* drhodt = nullptr;       ///< added to (null: no rate)
     const Real* rateMask = nullptr;
-    /// Solids: sum_j V_j (v_j - v_i) (grad_i W_ij)^T, dim x dim a particle, column-major (Eigen's
-    /// Tensor), set.
-    Real* gradV = nullptr;
+    // Solids: L_i = sum_j V_j (v_j - v_i) (grad_i W_ij)^T, component (r, c) left in
+    // received[dim + 3 + r + dim c][i] (the j-shares of i are in by i's finish)
 };
 
 /// The prune: the j-clusters of I with a pair within the support at the packed positions.

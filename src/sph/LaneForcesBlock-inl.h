@@ -8,7 +8,9 @@
 //   pair(args, i, j, VF* toI, VF* toJ).
 // The finish: dv/dt, de/dt and (rateMask) drho/dt added to, the signal speed
 // c_i + 1.2 (alpha_i c_i + beta_i max_j -mu_ij) set, and the sums past the signal (the
-// solids' velocity gradient) stored to args.gradV.
+// solids' velocity gradient) stored over i's received shares (no tile adds to i after its
+// finish: the clusters of a block are visited in increasing order, and a tile adds j-shares
+// only to the j-clusters above its i-cluster).
 #if defined(ERA_SPH_LANE_FORCES_BLOCK_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef ERA_SPH_LANE_FORCES_BLOCK_INL_H_
 #undef ERA_SPH_LANE_FORCES_BLOCK_INL_H_
@@ -102,8 +104,7 @@ void forcesBlock(const LaneForcesArgs& a, Index begin, Index end) {
             const Real signal = std::max(sums[S::signal][m], a.received[S::signal][i]);
             const Real alpha = a.f.alpha ? a.f.alpha[i] : a.alpha, beta = a.f.beta ? a.f.beta[i] : a.beta;
             a.vsig[i] = a.f.c[i] + 1.2 * (alpha * a.f.c[i] + beta * signal);
-            for (int q = S::extra; q < Q; ++q)
-                a.gradV[(Q - S::extra) * i + q - S::extra] = sums[q][m] + a.received[q][i];
+            for (int q = S::extra; q < Q; ++q) a.received[q][i] += sums[q][m];
         }
     }
 }

@@ -93,8 +93,6 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     if (views.solid) {
         args.material = views.R ? LaneMaterial::artificial : LaneMaterial::solid;
         packed_.packSolid(list_, views.S, views.R, kernel, views.set, views.exponent);
-        gradV_.resize(n);
-        args.gradV = gradV_.data()->data();
     }
     args.f = laneFields();
     if (uniform) args.f.alpha = args.f.beta = nullptr;
@@ -119,7 +117,22 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     if (!views.solid) return;
     // the rest of ForcesBody::finish of the planar solid: the stress rate from L (no hoop rate)
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) views.strength->rates(i, gradV_[i], 0, views.S[i], views.dSdt[i], views.epsDot[i]);
+    for (Index i = 0; i < n; ++i) views.strength->rates(i, velocityGradient(i), 0, views.S[i], views.dSdt[i], views.epsDot[i]);
+}
+
+template <int D>
+typename Dim<D>::Tensor LanePass<D>::velocityGradient(Index i) const {
+    typename Dim<D>::Tensor L;
+    for (int c = 0; c < D; ++c)
+        for (int r = 0; r < D; ++r) L(r, c) = received_[D + 3 + r + D * c][i];
+    return L;
+}
+
+template <int D>
+std::vector<typename Dim<D>::Tensor> LanePass<D>::velocityGradients() const {
+    std::vector<typename Dim<D>::Tensor> L(list_.nOwned);
+    for (Index i = 0; i < list_.nOwned; ++i) L[i] = velocityGradient(i);
+    return L;
 }
 
 template class LanePass<1>;

@@ -71,8 +71,10 @@ public:
     /// and for solids dS/dt and the strain rate from the velocity gradient (SolidStress::rates).
     void forces(const Kernel<D>& kernel, const ForcesViews<D>& views, const Viscosity& viscosity);
 
-    /// The solids' velocity gradients L_i of the last forces pass (owned particles).
-    const std::vector<typename Dim<D>::Tensor>& velocityGradients() const { return gradV_; }
+    /// The solids' velocity gradient L_i of the last forces pass (owned particle i; the sums
+    /// the block left in the j-shares), and all of them.
+    typename Dim<D>::Tensor velocityGradient(Index i) const;
+    std::vector<typename Dim<D>::Tensor> velocityGradients() const;
 
     /// The instruction set the dispatch chose (Highway's name: "AVX3", "AVX2", ...).
     static std::string target() { return laneTarget(); }
@@ -86,7 +88,6 @@ private:
     ClusterPairList list_;
     PackedFields<D> packed_;
     std::vector<Real> received_[LaneForcesArgs::maxSums];
-    std::vector<typename Dim<D>::Tensor> gradV_;  ///< the solids' velocity gradients (owned)
 };
 
 extern template class LanePass<1>;  // never covers a kernel: the pair context offers it from 2D

@@ -59,7 +59,10 @@ struct Tile {
         if constexpr (!split) {
             return hn::LoadU(d, fj + g * N);
         } else {
-#if ERA_LANE_HALVES
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+            (void)d;
+            return VF{_mm512_broadcast_f64x4(_mm256_loadu_pd(fj))};  // one instruction
+#elif ERA_LANE_HALVES
             const hn::Half<DF> dh;
             const auto v = hn::LoadU(dh, fj);
             return hn::Combine(d, v, v);
