@@ -84,9 +84,8 @@ struct ForcesViews {
     StressDivergence divergence = StressDivergence::standard;
     bool interpolatedHoop = false;
     PressureForm form;
-    /// The vector-lane pass where the form has one (planar gas, standard divergence, a kernel
-    /// with a lane form; ForcesStage decides), else null; the viscosity model takes it where its
-    /// own form has lanes (LanePass).
+    /// The vector-lane pass where the form has one (planar gas or solid, standard divergence, a
+    /// kernel and a viscosity model with a lane form; ForcesStage::lanesCover decides), else null.
     LanePass<D>* lanes = nullptr;
     // fields with ghosts
     const Vector* x = nullptr;
