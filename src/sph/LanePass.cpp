@@ -87,8 +87,10 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     args.pairWork = views.form.otherWork;
     const bool uniform = std::ranges::all_of(viscosity.alpha, [&](Real a) { return a == viscosity.alpha[0]; }) &&
                          std::ranges::all_of(viscosity.beta, [&](Real b) { return b == viscosity.beta[0]; });
-    args.alpha = viscosity.alpha[0];
-    args.beta = viscosity.beta[0];
+    if (!viscosity.alpha.empty()) {  // else no set, no particle
+        args.alpha = viscosity.alpha[0];
+        args.beta = viscosity.beta[0];
+    }
     if (!uniform) packed_.packViscosity(list_, views.set, viscosity.alpha.data(), viscosity.beta.data());
     if (views.solid) {
         args.material = views.R ? LaneMaterial::artificial : LaneMaterial::solid;
