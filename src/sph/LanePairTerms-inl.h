@@ -149,7 +149,8 @@ struct PressureLanes {
 
 template <int Dim>
 HWY_INLINE PressureLanes pressureLanes(const GasSide<Dim>& i, const GasSide<Dim>& j) {
-    return {hn::MulAdd(i.partnerPressure, j.invRho, i.ownPressure), hn::MulAdd(j.partnerPressure, i.invRho, j.ownPressure)};
+    return {hn::MulAdd(i.partnerPressure, j.invRho, i.ownPressure),
+            hn::MulAdd(j.partnerPressure, i.invRho, j.ownPressure)};
 }
 
 }  // namespace HWY_NAMESPACE

@@ -75,7 +75,6 @@ void LanePass<D>::density(const Kernel<D>& kernel, const Vector* x, const Real* 
 template <int D>
 void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, const Viscosity& viscosity) {
     static_assert(sizeof(Vector) == D * sizeof(Real), "the lanes write dv/dt as D reals a particle");
-    static_assert(sizeof(typename Dim<D>::Tensor) == D * D * sizeof(Real), "and gradV as D x D reals");
     const LaneSetup s = prepare(kernel, views.x, views.h, views.mu);
     packed_.packForces(list_, views.v, views.rho, views.p, views.c, views.form.own, views.form.partner);
     const Index n = list_.nOwned;
@@ -119,7 +118,8 @@ void LanePass<D>::forces(const Kernel<D>& kernel, const ForcesViews<D>& views, c
     if (!views.solid) return;
     // the rest of ForcesBody::finish of the planar solid: the stress rate from L (no hoop rate)
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) views.strength->rates(i, velocityGradient(i), 0, views.S[i], views.dSdt[i], views.epsDot[i]);
+    for (Index i = 0; i < n; ++i)
+        views.strength->rates(i, velocityGradient(i), 0, views.S[i], views.dSdt[i], views.epsDot[i]);
 }
 
 template <int D>

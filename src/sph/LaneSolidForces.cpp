@@ -40,7 +40,8 @@ HWY_INLINE VF lanePowerOf(VF f, VF n) {
         return hn::IfThenElse(hn::RebindMask(d, hn::TestBit(bits, hn::Set(di, bit))), power, one);
     };
     const VF f2 = hn::Mul(f, f), f4 = hn::Mul(f2, f2);
-    const VF product = hn::Mul(hn::Mul(factor(1, f), factor(2, f2)), hn::Mul(factor(4, f4), factor(8, hn::Mul(f4, f4))));
+    const VF low = hn::Mul(factor(1, f), factor(2, f2)), high = hn::Mul(factor(4, f4), factor(8, hn::Mul(f4, f4)));
+    const VF product = hn::Mul(low, high);
     return hn::IfThenElseZero(hn::Gt(n, hn::Zero(d)), product);
 }
 
@@ -79,7 +80,8 @@ struct SolidForces {
         ViscousLanes viscous;
         if constexpr (Artificial) {
             viscous = viscousLanes<Dim, Uniform, PerSet, true>(a, p, i, j, hn::Add(I.wRef, J.wRef));
-            const VF f = hn::Mul(hn::Mul(hn::Set(d, 2.0), pairKernel<Form, Dim, Uniform>(a, p, i, j)), viscous.reciprocal);
+            const VF W = pairKernel<Form, Dim, Uniform>(a, p, i, j);
+            const VF f = hn::Mul(hn::Mul(hn::Set(d, 2.0), W), viscous.reciprocal);  // W / mean W(dp)
             const VF fn = lanePowerOf(f, hn::Max(I.exponent, J.exponent));
             for (int c = 0; c < components; ++c) {
                 Ti[c] = hn::MulAdd(fn, I.artificial[c], I.stress[c]);

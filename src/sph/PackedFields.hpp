@@ -10,9 +10,10 @@
 ///   Padding entries are dummies far away (x = 1e30), massless, at rest, with h = 1, rho = 1:
 ///   a lane holding one never passes the distance test, and its arithmetic stays finite.
 ///   Positions (x, h, m: what the density reads) and the forces' fields (v, rho, 1/rho, c, m/rho,
-///   the pressure form's two factors of P_i) are packed separately: the density changes between the two passes. The per-set
-///   viscosity coefficients and the solids' fields (S/rho^2 and R as their symmetric components,
-///   W(dp), the artificial-stress exponent) are allocated only for the scenes that pack them.
+///   the pressure form's two factors of P_i) are packed separately: the density changes between
+///   the two passes. The per-set viscosity coefficients and the solids' fields (S/rho^2 and R as
+///   their symmetric components, W(dp), the artificial-stress exponent) are allocated only for
+///   the scenes that pack them.
 
 #include "core/Types.hpp"
 #include "kernels/Kernel.hpp"

@@ -46,7 +46,8 @@ struct LaneScene {
     /// `materials` in equal shares, the lattice sites shuffled among them (each neighbourhood
     /// mixes the sets). With strength: a random deviatoric stress (zero where the set has none),
     /// pressures of both signs, and the artificial stress from them (afterEquationOfState).
-    LaneScene(Index side, bool varyingH, unsigned seed, const std::string& materialText = "gas { viscosity { alpha 1; beta 2; } }",
+    LaneScene(Index side, bool varyingH, unsigned seed,
+              const std::string& materialText = "gas { viscosity { alpha 1; beta 2; } }",
               const std::vector<std::string>& sets = {"gas"})
         : materials(Dictionary::readString(materialText, "laneTest")) {
         store.addVectorField("x", Dimensions::length());
@@ -247,7 +248,8 @@ const char* const mixedMaterials =
     "gas { viscosity { alpha 0.5; beta 1; } }";
 const char* const plainSolid = "steel { strength elastic; shearModulus 10; viscosity { alpha 1; beta 2; } }";
 const char* const stressedSolid =
-    "steel { strength elastic; shearModulus 10; artificialStress { epsilon 0.3; n 4; } viscosity { alpha 1; beta 2; } }";
+    "steel { strength elastic; shearModulus 10; artificialStress { epsilon 0.3; n 4; } "
+    "viscosity { alpha 1; beta 2; } }";
 
 template <int D>
 void compareSolid(Index side, bool varyingH, const std::string& kernel, PressureForm form, unsigned seed,
