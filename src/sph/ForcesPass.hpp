@@ -84,9 +84,8 @@ struct ForcesViews {
     StressDivergence divergence = StressDivergence::standard;
     bool interpolatedHoop = false;
     PressureForm form;
-    /// The vector-lane pass where the form has one (planar gas, standard divergence, a kernel
-    /// with a lane form; ForcesStage decides), else null; the viscosity model takes it where its
-    /// own form has lanes (LanePass).
+    /// The vector-lane pass where the form has one (planar gas or solid, standard divergence, a
+    /// kernel and a viscosity model with a lane form; ForcesStage::lanesCover decides), else null.
     LanePass<D>* lanes = nullptr;
     // fields with ghosts
     const Vector* x = nullptr;
@@ -105,7 +104,7 @@ struct ForcesViews {
     // solids, with ghosts
     const Tensor* S = nullptr;
     const Tensor* R = nullptr;     ///< artificial stress (read only where a pair's exponent > 0)
-    const Real* wRef = nullptr;
+    const Real* wRef = nullptr;      ///< W(dp), with ghosts (the scalar pass; the lanes form their own)
     const Real* exponent = nullptr;  ///< per set, 0 where the material has no artificial stress
     const Tensor* correction = nullptr;  ///< correctedDivergence: C_i
     const SolidStress<D>* strength = nullptr;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/ForcesStage.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace era {
@@ -33,6 +35,18 @@ struct KernelMomentBody {
 };
 
 }  // namespace
+
+template <int D>
+bool ForcesStage<D>::lanesCover(const PairContext<D>& context, const Kernel<D>& kernel,
+                                const ArtificialViscosity<D>& viscosity, const SolidStress<D>* solid) const {
+    const StressDivergence divergence =
+        solid || options_.divergence == StressDivergence::correctedDivergence ? options_.divergence
+                                                                             : StressDivergence::standard;
+    auto laneExponent = [](Real n) { return n == std::floor(n) && n >= 0 && n <= 8; };
+    return context.lanesEnabled() && LanePass<D>::covers(kernel) && viscosity.hasLanes() &&
+           divergence == StressDivergence::standard &&
+           (!solid || std::ranges::all_of(solid->artificialStressExponent(), laneExponent));
+}
 
 template <int D>
 void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, ParticleStore<D>& store,
@@ -78,14 +92,17 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.toAreal = arealAll_.data();
         views.hoopOf = hoopAll_.data();
     }
+    const bool lanes = lanesCover(context, kernel, viscosity, solid);
     if (solid) {
         views.strength = solid;
         views.S = context.tensor(store, "S").data();
         views.exponent = solid->artificialStressExponent().data();
         if (solid->artificialStress()) {
             views.R = context.tensor(store, "artificialStress").data();
-            solid->referenceKernel(store, mu, kernel, wRefOwned_);
-            views.wRef = context.extend(wRefOwned_, wRefAll_, n).data();
+            if (!lanes) {  // the lanes form W(dp) as they pack
+                solid->referenceKernel(store, mu, kernel, wRefOwned_);
+                views.wRef = context.extend(wRefOwned_, wRefAll_, n).data();
+            }
         }
         views.dSdt = store.tensor("dSdt").data();
         views.epsDot = store.scalar("epsDot").data();
@@ -102,9 +119,7 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
         views.drhodt = store.scalar("drhodt").data();
         views.rateMask = density.rateMask(store);
     }
-    // the vector lanes: planar gas, standard divergence, a kernel with a lane form
-    if (!views.rz && !views.solid && views.divergence == StressDivergence::standard && LanePass<D>::covers(kernel))
-        views.lanes = context.lanes(store);
+    if (lanes) views.lanes = context.lanes(store);
     viscosity.forces(space, kernel, views);
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/PackedFields.hpp"
 
+#include "sph/LaneArgs.hpp"
+
 #include <algorithm>
+#include <cmath>
 
 namespace era {
 
@@ -15,7 +18,7 @@ bool PackedFields<D>::allocate(Index count) {
         make(x[d]);
         make(v[d]);
     }
-    for (Array* a : {&h, &hInv, &m, &rho, &pOverRho, &invRho, &c, &volume}) make(*a);
+    for (Array* a : {&h, &hInv, &m, &rho, &ownPressure, &partnerPressure, &invRho, &c, &volume}) make(*a);
     allocated = count;
     return true;
 }
@@ -62,7 +65,7 @@ bool PackedFields<D>::packPositions(const ClusterPairList& L, const Vector* xs, 
 
 template <int D>
 void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, const Real* rhos, const Real* ps,
-                                 const Real* cs) {
+                                 const Real* cs, Real own, Real partner) {
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < L.packed; ++k) {
         const Index s = sourceOf(L, k);
@@ -71,13 +74,59 @@ void PackedFields<D>::packForces(const ClusterPairList& L, const Vector* vs, con
             for (int d = 0; d < D; ++d) v[d][k] = vs[s][d];
             rho[k] = rhos[s];
             invRho[k] = inverse;
-            pOverRho[k] = ps[s] * inverse;  // as the scalar body's Own: p_i / rho_i
+            // as the scalar body: P_i = (p_i / rho_i) (own / rho_i + partner / rho_j)
+            const Real pressure = ps[s] * inverse;
+            ownPressure[k] = pressure * (own * inverse);
+            partnerPressure[k] = pressure * partner;
             c[k] = cs[s];
             volume[k] = m[k] * inverse;
         } else {
             for (int d = 0; d < D; ++d) v[d][k] = 0;
             rho[k] = invRho[k] = 1;
-            pOverRho[k] = c[k] = volume[k] = 0;
+            ownPressure[k] = partnerPressure[k] = c[k] = volume[k] = 0;
+        }
+    }
+}
+
+template <int D>
+void PackedFields<D>::fit(std::initializer_list<std::span<Array>> group, Index& capacity) {
+    if (packed <= capacity) return;
+    for (std::span<Array> arrays : group)
+        for (Array& a : arrays) a = hwy::AllocateAligned<Real>(static_cast<std::size_t>(packed));
+    capacity = packed;
+}
+
+template <int D>
+void PackedFields<D>::packViscosity(const ClusterPairList& L, const int* set, const Real* alphaOfSet,
+                                    const Real* betaOfSet) {
+    fit({std::span(&alpha, 1), std::span(&beta, 1)}, viscosityAllocated_);
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        alpha[k] = s >= 0 ? alphaOfSet[set[s]] : 0;
+        beta[k] = s >= 0 ? betaOfSet[set[s]] : 0;
+    }
+}
+
+template <int D>
+void PackedFields<D>::packSolid(const ClusterPairList& L, const Tensor* S, const Tensor* R, const Kernel<D>& kernel,
+                                const int* set, const Real* exponentOfSet) {
+    fit({std::span(stress)}, stressAllocated_);
+    if (R) fit({std::span(artificial), std::span(&wRef, 1), std::span(&exponent, 1)}, artificialAllocated_);
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < L.packed; ++k) {
+        const Index s = sourceOf(L, k);
+        const Real squared = invRho[k] * invRho[k];  // as the scalar body: S (1/rho^2)
+        for (int a = 0; a < D; ++a)
+            for (int b = a; b < D; ++b) {
+                const int q = symmetricIndex(D, a, b);
+                stress[q][k] = s >= 0 ? S[s](a, b) * squared : 0;
+                if (R) artificial[q][k] = s >= 0 ? R[s](a, b) : 0;
+            }
+        if (R) {
+            const Real spacing = D == 1 ? volume[k] : D == 2 ? std::sqrt(volume[k]) : std::cbrt(volume[k]);
+            wRef[k] = s >= 0 ? kernel.W(spacing, h[k]) : 1;
+            exponent[k] = s >= 0 ? exponentOfSet[set[s]] : 0;
         }
     }
 }
