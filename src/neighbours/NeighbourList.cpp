@@ -2,11 +2,13 @@
 #include "neighbours/NeighbourList.hpp"
 
 #include "core/Error.hpp"
+#include "neighbours/CandidateLanes.hpp"
 #include "neighbours/HilbertCurve.hpp"
 #include "neighbours/RadixSort.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -19,29 +21,26 @@ namespace era {
 
 namespace {
 
-/// Sort candidates by particle index. They arrive as ascending runs (each cell's particles are
-/// in increasing index order), so a bottom-up merge of the runs is cheaper than a general sort.
-/// Returns the sorted array: a.data() or b.data().
-template <class Candidate>
-const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Candidate>& b,
-                                  std::vector<std::size_t>& runs) {
+/// Sort the indices of a[0 .. size) (ascending runs) by a bottom-up merge of the runs, with b as
+/// the second buffer; the result is left in a (the buffers swapped as needed).
+void mergeRuns(ScratchBuffer<NeighbourIndex>& a, ScratchBuffer<NeighbourIndex>& b, std::vector<std::size_t>& runs) {
     const std::size_t m = a.size();
     runs.clear();
     runs.push_back(0);
     for (std::size_t q = 1; q < m; ++q)
-        if (a.data()[q].j < a.data()[q - 1].j) runs.push_back(q);
+        if (a.data()[q] < a.data()[q - 1]) runs.push_back(q);
     runs.push_back(m);
     b.resize(m);
-    Candidate* from = a.data();
-    Candidate* to = b.data();
     while (runs.size() > 2) {
+        const NeighbourIndex* from = a.data();
+        NeighbourIndex* to = b.data();
         std::size_t kept = 0;
         for (std::size_t r = 0; r + 1 < runs.size(); r += 2) {
             const std::size_t lo = runs[r], mid = runs[r + 1];
             const std::size_t hi = r + 2 < runs.size() ? runs[r + 2] : mid;
             std::size_t p = lo, q = mid, o = lo;
             while (p < mid && q < hi) {
-                const bool left = from[p].j < from[q].j;
+                const bool left = from[p] < from[q];
                 to[o++] = left ? from[p] : from[q];
                 p += left;
                 q += !left;
@@ -52,142 +51,52 @@ const Candidate* mergeRunsByIndex(ScratchBuffer<Candidate>& a, ScratchBuffer<Can
         }
         runs[kept++] = m;
         runs.resize(kept);
-        std::swap(from, to);
+        std::swap(a, b);
     }
-    return from;
 }
 
-/// The neighbour search proper, cell by cell over the occupied cells of every level. The
-/// particles of one cell share their candidates (the cells of every level that can hold a
-/// neighbour, NeighbourList.hpp): they are gathered once into a per-thread buffer and sorted by
-/// index once, then each particle of the cell keeps the candidates that pass the distance test
-/// (one branch-free pass), so its list comes out in increasing j order with no per-particle sort.
-/// Cells are handed out dynamically (clustered particles make uneven work). Each thread appends
-/// its lists to its own buffer (entries of type J: 32-bit when the indices fit) and notes where
-/// each list starts; then the counts are summed into the CSR offsets and every list is copied
-/// into place, in parallel over i. Threads meet at two barriers only (no ordered hand-over),
-/// which matters when the cores are shared.
-template <int D, class J, class Levels>
-void findNeighbours(const Levels& levels, const std::vector<Index>& pushedStart,
-                    const std::vector<std::pair<Index, Index>>& pushed,
-                    const std::vector<detail::NeighbourCandidate<D>>& sorted, Index nOwned,
-                    std::vector<Index>& offsets, std::vector<NeighbourIndex>& neighbours,
-                    std::vector<ScratchBuffer<J>>& buffers, std::vector<std::uint64_t>& listStart,
-                    std::size_t& distanceTests) {
-    using Vector = typename Dim<D>::Vector;
-    using Candidate = detail::NeighbourCandidate<D>;
-    using Cell = typename CellGrid<D>::Cell;
-    constexpr int threadShift = 48;  // listStart = thread << 48 | start in that thread's buffer
-    const int nLevels = static_cast<int>(levels.size());
-    const Index nCells = nLevels == 0 ? 0 : levels.back().firstCell + levels.back().grid.occupiedCells();
-    const Candidate* all = sorted.data();
-    listStart.resize(static_cast<std::size_t>(nOwned));
-    std::size_t tests = 0;
-
-#pragma omp parallel reduction(+ : tests) if (static_cast<Index>(sorted.size()) >= parallelMinimum && nOwned > 0)
-    {
-#pragma omp single
-        {
-            if (buffers.size() < static_cast<std::size_t>(omp_get_num_threads()))
-                buffers.resize(static_cast<std::size_t>(omp_get_num_threads()));
-        }
-        const int t = omp_get_thread_num();
-        ScratchBuffer<J>& buffer = buffers[t];
-        buffer.clear();
-        ScratchBuffer<Candidate> near, merged;  // the candidates of the current cell
-        std::vector<std::size_t> runs;
-        std::vector<std::pair<Index, Index>> ranges;
-#pragma omp for schedule(dynamic, 16)
-        for (Index c = 0; c < nCells; ++c) {
-            int a = nLevels - 1;
-            while (levels[a].firstCell > c) --a;
-            const auto& la = levels[a];
-            const Index* cellBegin = la.grid.cellBegins().data();
-            const Index kb0 = la.start + cellBegin[c - la.firstCell], ke0 = la.start + cellBegin[c - la.firstCell + 1];
-            Index ownedHere = 0;
-            for (Index k = kb0; k < ke0; ++k) ownedHere += all[k].j < nOwned;
-            if (ownedHere == 0) continue;  // ghosts only: no lists here
-
-            // Candidates: the 3^D cells around the cell's parent on its own and every coarser
-            // level, and the cells of the finer levels pushed to it (pushedRanges): ranges of
-            // the sorted particles.
-            Cell g = la.grid.cellOf(all[kb0].x);
-            for (int d = 0; d < D; ++d) g[d] += la.grid.firstCell()[d];
-            ranges.clear();
-            std::size_t m = 0;
-            auto gather = [&](Index kb, Index ke) {
-                ranges.emplace_back(kb, ke);
-                m += static_cast<std::size_t>(ke - kb);
-            };
-            for (int b = 0; b <= a; ++b) {
-                const auto& lb = levels[b];
-                Cell lo, hi;
-                for (int d = 0; d < D; ++d) {
-                    const std::int64_t parent = (g[d] >> (la.k - lb.k)) - lb.grid.firstCell()[d];
-                    lo[d] = parent - 1;
-                    hi[d] = parent + 1;
-                }
-                lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) { gather(lb.start + kb, lb.start + ke); });
-            }
-            for (Index q = pushedStart[c]; q < pushedStart[c + 1]; ++q) gather(pushed[q].first, pushed[q].second);
-            // A cell of several owned particles copies its candidates and sorts them by index once
-            // (each kept list then comes out sorted); one of one or two (the small cells of fine
-            // levels) reads them in place and sorts each kept list.
-            const bool merge = ownedHere > 2;
-            const Candidate* cand = nullptr;
-            if (merge) {
-                near.resize(m);
-                Candidate* to = near.data();
-                for (const auto& [kb, ke] : ranges) to = std::copy(all + kb, all + ke, to);
-                cand = mergeRunsByIndex(near, merged, runs);
-            }
-
-            for (Index k = kb0; k < ke0; ++k) {
-                const Index i = all[k].j;
-                if (i >= nOwned) continue;
-                const Vector xi = all[k].x;
-                const Real reachI = all[k].reach;
-                const std::size_t start = buffer.size();
-                buffer.resize(start + m);
-                tests += m;
-                J* out = buffer.data() + start;
-                std::size_t count = 0;
-                auto keep = [&](const Candidate* first, const Candidate* last) {
-                    for (const Candidate* q = first; q < last; ++q) {
-                        // Branch-free: always store the candidate, keep it if it passes.
-                        const Real rc = std::max(reachI, q->reach);
-                        const Real r2 = (q->x - xi).squaredNorm();
-                        out[count] = static_cast<J>(q->j);
-                        count += static_cast<std::size_t>((r2 < rc * rc) & (q->j != i));
-                    }
-                };
-                if (merge) {
-                    keep(cand, cand + m);
-                } else {
-                    for (const auto& [kb, ke] : ranges) keep(all + kb, all + ke);
-                    std::sort(out, out + count);
-                }
-                buffer.resize(start + count);
-                offsets[i + 1] = static_cast<Index>(count);
-                listStart[i] = (static_cast<std::uint64_t>(t) << threadShift) | start;
-            }
-        }  // implicit barrier
-#pragma omp single
-        {
-            for (Index i = 0; i < nOwned; ++i) offsets[i + 1] += offsets[i];
-            neighbours.resize(static_cast<std::size_t>(offsets[nOwned]));
-        }  // implicit barrier
-#pragma omp for schedule(static)
-        for (Index i = 0; i < nOwned; ++i) {
-            const std::uint64_t where = listStart[i];
-            const J* from = buffers[where >> threadShift].data() + (where & ((std::uint64_t(1) << threadShift) - 1));
-            std::copy(from, from + (offsets[i + 1] - offsets[i]), neighbours.begin() + offsets[i]);
-        }
+/// Sort the distinct indices j[0 .. m), all in [lo, lo + 64 words), through a bitmap of zeros
+/// (left zero).
+void bitmapSort(NeighbourIndex* j, std::size_t m, NeighbourIndex lo, std::size_t words, std::vector<std::uint64_t>& bitmap) {
+    if (bitmap.size() < words) bitmap.resize(words, 0);
+    std::uint64_t* bits = bitmap.data();
+    for (std::size_t q = 0; q < m; ++q) {
+        const NeighbourIndex k = j[q] - lo;
+        bits[k >> 6] |= std::uint64_t(1) << (k & 63);
     }
-    distanceTests = tests;
+    std::size_t out = 0;
+    for (std::size_t w = 0; w < words; ++w) {
+        std::uint64_t word = bits[w];
+        if (word == 0) continue;
+        bits[w] = 0;
+        const NeighbourIndex base = lo + static_cast<NeighbourIndex>(64 * w);
+        for (; word != 0; word &= word - 1) j[out++] = base + static_cast<NeighbourIndex>(std::countr_zero(word));
+    }
+}
+
+/// Sort a cell's candidate indices (distinct, ascending runs: one per cell of the grid order):
+/// nothing to do when they already are, a bitmap when they span few indices (as spatially
+/// sorted particles do), else a merge of the runs.
+void sortCandidates(detail::SearchScratch& s) {
+    NeighbourIndex* j = s.candidates.data();
+    const std::size_t m = s.candidates.size();
+    if (m < 2) return;
+    bool ascending = true;
+    NeighbourIndex lo = j[0], hi = j[0];
+    for (std::size_t q = 1; q < m; ++q) {
+        ascending &= j[q] > j[q - 1];
+        lo = std::min(lo, j[q]);
+        hi = std::max(hi, j[q]);
+    }
+    if (ascending) return;
+    const std::size_t words = (hi - lo) / 64 + 1;
+    if (words <= 4 * m + 64) bitmapSort(j, m, lo, words, s.bitmap);
+    else mergeRuns(s.candidates, s.merging, s.runs);
 }
 
 constexpr Real maxCellsPerSide = 1099511627776.0;  // 2^40, as CellGrid
+constexpr int threadShift = 48;  // listStart_ = thread << 48 | start in that thread's lists
+constexpr std::uint64_t startMask = (std::uint64_t(1) << threadShift) - 1;
 
 }  // namespace
 
@@ -257,6 +166,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
     offsets_.assign(static_cast<std::size_t>(nOwned) + 1, 0);
     levelCount_ = 0;
     distanceTests_ = 0;
+    supportCounts_.assign(static_cast<std::size_t>(nOwned), 0);
     if (n == 0) {
         neighbours_.clear();
         cellSize_ = reachFactor_;
@@ -303,7 +213,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
 
         // One grid per occupied level, on the lattice of its cell size; the particles, level by
         // level in grid order, in one stream of candidates.
-        sorted_.resize(n);
+        sortedIndex_.resize(n);
         Index cells = 0;
         for (int k = 0; k <= finest; ++k) {
             const Index begin = levelStart[k], count = levelStart[k + 1] - begin;
@@ -322,18 +232,14 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
             level.grid.buildOnLattice(member ? levelX_ : x, lo, std::ldexp(a0, -k), settings_.maxCellsPerParticle);
             cells += level.grid.occupiedCells();
             const Index* order = level.grid.order().data();
-            detail::NeighbourCandidate<D>* out = sorted_.data() + begin;
+            NeighbourIndex* out = sortedIndex_.data() + begin;
 #pragma omp parallel for schedule(static) if (count >= parallelMinimum)
-            for (Index q = 0; q < count; ++q) {
-                const Index i = member ? member[order[q]] : order[q];
-                out[q] = {x[i], reachFactor_ * h[i], i};
-            }
+            for (Index q = 0; q < count; ++q)
+                out[q] = static_cast<NeighbourIndex>(member ? member[order[q]] : order[q]);
         }
 
-        pushRanges(cells);
-        findNeighbours<D, NeighbourIndex>(std::span<const Level>(levels_.data(), levelCount_), pushedStart_, pushed_,
-                                          sorted_, nOwned, offsets_, neighbours_, scratch_, listStart_,
-                                          distanceTests_);
+        pushRanges(x, cells);
+        findNeighbours(x, h);
     }
     x0_.assign(x.begin(), x.end());
     h0_.assign(h.begin(), h.end());
@@ -342,7 +248,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
 }
 
 template <int D>
-void NeighbourList<D>::pushRanges(Index cells) {
+void NeighbourList<D>::pushRanges(const std::vector<Vector>& x, Index cells) {
     using Cell = typename CellGrid<D>::Cell;
     pushedStart_.assign(static_cast<std::size_t>(cells) + 1, 0);
     pushed_.clear();
@@ -356,7 +262,7 @@ void NeighbourList<D>::pushRanges(Index cells) {
             const Index* cellBegin = lb.grid.cellBegins().data();
             for (Index f = 0; f < lb.grid.occupiedCells(); ++f) {
                 const Index kb = lb.start + cellBegin[f], ke = lb.start + cellBegin[f + 1];
-                Cell g = lb.grid.cellOf(sorted_[kb].x);
+                Cell g = lb.grid.cellOf(x[sortedIndex_[kb]]);
                 for (int d = 0; d < D; ++d) g[d] += lb.grid.firstCell()[d];
                 for (int a = 0; a < b; ++a) {
                     const Level& la = levels_[a];
@@ -377,6 +283,128 @@ void NeighbourList<D>::pushRanges(Index cells) {
     pushed_.resize(static_cast<std::size_t>(pushedStart_[cells]));
     std::vector<Index> at(pushedStart_.begin(), pushedStart_.end() - 1);
     forEachPush([&](Index c, Index kb, Index ke) { pushed_[at[c]++] = {kb, ke}; });
+}
+
+template <int D>
+void NeighbourList<D>::findNeighbours(const std::vector<Vector>& x, const std::vector<Real>& h) {
+    const Level& last = levels_[levelCount_ - 1];
+    const Index cells = last.firstCell + last.grid.occupiedCells();
+    listStart_.resize(static_cast<std::size_t>(nOwned_));
+    supportCounts_.resize(static_cast<std::size_t>(nOwned_));
+    std::size_t tests = 0;
+    // Cells handed out dynamically (clustered particles make uneven work), each thread's lists
+    // in its own scratch; then the counts summed into the offsets and the lists copied into
+    // place. Two barriers, no ordered hand-over (which matters when the cores are shared).
+#pragma omp parallel reduction(+ : tests) if (static_cast<Index>(x.size()) >= parallelMinimum && nOwned_ > 0)
+    {
+#pragma omp single
+        {
+            if (scratch_.size() < static_cast<std::size_t>(omp_get_num_threads()))
+                scratch_.resize(static_cast<std::size_t>(omp_get_num_threads()));
+        }
+        const int t = omp_get_thread_num();
+        detail::SearchScratch& scratch = scratch_[t];
+        scratch.lists.clear();
+#pragma omp for schedule(dynamic, 16)
+        for (Index c = 0; c < cells; ++c) tests += searchCell(c, x, h, scratch, t);
+#pragma omp single
+        {
+            for (Index i = 0; i < nOwned_; ++i) offsets_[i + 1] += offsets_[i];
+            neighbours_.resize(static_cast<std::size_t>(offsets_[nOwned_]));
+        }
+#pragma omp for schedule(static)
+        for (Index i = 0; i < nOwned_; ++i) {
+            const std::uint64_t where = listStart_[i];
+            const NeighbourIndex* from = scratch_[where >> threadShift].lists.data() + (where & startMask);
+            std::copy(from, from + (offsets_[i + 1] - offsets_[i]), neighbours_.begin() + offsets_[i]);
+        }
+    }
+    distanceTests_ = tests;
+}
+
+template <int D>
+std::size_t NeighbourList<D>::searchCell(Index c, const std::vector<Vector>& x, const std::vector<Real>& h,
+                                         detail::SearchScratch& scratch, int thread) {
+    using Cell = typename CellGrid<D>::Cell;
+    int a = levelCount_ - 1;
+    while (levels_[a].firstCell > c) --a;
+    const Level& la = levels_[a];
+    const Index* cellBegin = la.grid.cellBegins().data();
+    const Index kb0 = la.start + cellBegin[c - la.firstCell], ke0 = la.start + cellBegin[c - la.firstCell + 1];
+    const NeighbourIndex* index = sortedIndex_.data();
+    if (std::none_of(index + kb0, index + ke0, [&](NeighbourIndex i) { return static_cast<Index>(i) < nOwned_; }))
+        return 0;  // ghosts only: no lists here
+
+    // Candidates: the 3^D cells around the cell's parent on its own and every coarser level, and
+    // the cells of the finer levels pushed to it (pushRanges): ranges of the grid order.
+    Cell g = la.grid.cellOf(x[index[kb0]]);
+    for (int d = 0; d < D; ++d) g[d] += la.grid.firstCell()[d];
+    auto& ranges = scratch.ranges;
+    ranges.clear();
+    std::size_t m = 0;
+    auto gather = [&](Index kb, Index ke) {
+        ranges.emplace_back(kb, ke);
+        m += static_cast<std::size_t>(ke - kb);
+    };
+    for (int b = 0; b <= a; ++b) {
+        const Level& lb = levels_[b];
+        Cell lo, hi;
+        for (int d = 0; d < D; ++d) {
+            const std::int64_t parent = (g[d] >> (la.k - lb.k)) - lb.grid.firstCell()[d];
+            lo[d] = parent - 1;
+            hi[d] = parent + 1;
+        }
+        lb.grid.forEachRangeInBox(lo, hi, [&](Index kb, Index ke) { gather(lb.start + kb, lb.start + ke); });
+    }
+    for (Index q = pushedStart_[c]; q < pushedStart_[c + 1]; ++q) gather(pushed_[q].first, pushed_[q].second);
+
+    // In increasing index order (so is each list then), in columns padded with lanes that pass
+    // no test.
+    scratch.candidates.resize(m);
+    NeighbourIndex* to = scratch.candidates.data();
+    for (const auto& [kb, ke] : ranges) to = std::copy(index + kb, index + ke, to);
+    sortCandidates(scratch);
+    const std::size_t padded = (m + candidateLanePadding - 1) / candidateLanePadding * candidateLanePadding;
+    scratch.candidates.resize(padded);
+    for (int d = 0; d < D; ++d) scratch.x[d].resize(padded);
+    scratch.h.resize(padded);
+    const NeighbourIndex* j = scratch.candidates.data();
+    for (std::size_t q = 0; q < m; ++q) {
+        for (int d = 0; d < D; ++d) scratch.x[d].data()[q] = x[j[q]][d];
+        scratch.h.data()[q] = h[j[q]];
+    }
+    for (std::size_t q = m; q < padded; ++q) {
+        for (int d = 0; d < D; ++d) scratch.x[d].data()[q] = std::numeric_limits<Real>::infinity();
+        scratch.h.data()[q] = 0;
+        scratch.candidates.data()[q] = 0;
+    }
+    CandidateColumns columns;
+    for (int d = 0; d < D; ++d) columns.x[d] = scratch.x[d].data();
+    columns.h = scratch.h.data();
+    columns.j = scratch.candidates.data();
+    columns.count = padded;
+
+    std::size_t tests = 0;
+    for (Index k = kb0; k < ke0; ++k) {
+        const Index i = index[k];
+        if (i >= nOwned_) continue;
+        listNeighbours(i, x[i], h[i], columns, scratch, thread);
+        tests += m;
+    }
+    return tests;
+}
+
+template <int D>
+void NeighbourList<D>::listNeighbours(Index i, const Vector& xi, Real hi, const CandidateColumns& c,
+                                      detail::SearchScratch& scratch, int thread) {
+    const std::size_t start = scratch.lists.size();
+    scratch.lists.resize(start + c.count + candidateLanePadding);
+    const KeptCandidates kept = keepCandidates(D, c, xi.data(), hi, static_cast<NeighbourIndex>(i), reachFactor_,
+                                               support_, scratch.lists.data() + start);
+    scratch.lists.resize(start + kept.listed);
+    offsets_[i + 1] = static_cast<Index>(kept.listed);
+    supportCounts_[i] = static_cast<Index>(kept.withinSupport);
+    listStart_[i] = (static_cast<std::uint64_t>(thread) << threadShift) | start;
 }
 
 template <int D>
@@ -404,17 +432,22 @@ bool NeighbourList<D>::hashedGrid() const {
 
 template <int D>
 std::size_t NeighbourList<D>::scratchBytes() const {
-    std::size_t bytes = sorted_.capacity() * sizeof(detail::NeighbourCandidate<D>) +
+    std::size_t bytes = sortedIndex_.capacity() * sizeof(NeighbourIndex) +
                         listStart_.capacity() * sizeof(std::uint64_t) + levelOf_.capacity() +
                         members_.capacity() * sizeof(Index) + levelX_.capacity() * sizeof(Vector) +
                         pushedStart_.capacity() * sizeof(Index) + pushed_.capacity() * sizeof(pushed_[0]);
-    for (const auto& b : scratch_) bytes += b.capacity() * sizeof(NeighbourIndex);
+    for (const auto& s : scratch_) {
+        bytes += (s.lists.capacity() + s.candidates.capacity() + s.merging.capacity()) * sizeof(NeighbourIndex) +
+                 s.h.capacity() * sizeof(Real) + s.bitmap.capacity() * sizeof(std::uint64_t) +
+                 s.runs.capacity() * sizeof(std::size_t) + s.ranges.capacity() * sizeof(s.ranges[0]);
+        for (const auto& column : s.x) bytes += column.capacity() * sizeof(Real);
+    }
     return bytes;
 }
 
 template <int D>
 void NeighbourList<D>::releaseScratch() {
-    std::vector<detail::NeighbourCandidate<D>>().swap(sorted_);
+    std::vector<NeighbourIndex>().swap(sortedIndex_);
     std::vector<std::uint64_t>().swap(listStart_);
     std::vector<unsigned char>().swap(levelOf_);
     std::vector<Index>().swap(members_);

@@ -72,19 +72,23 @@
 
 namespace era {
 
-namespace detail {
-/// A particle as the neighbour search reads it, in grid order: one cache stream.
-template <int D>
-struct NeighbourCandidate {
-    typename Dim<D>::Vector x;
-    Real reach;  ///< (1 + skinFraction) * support * h: the cut-off of its pairs with smaller h
-    Index j;     ///< particle index
-};
-}  // namespace detail
-
 /// A neighbour's index in the CSR lists: 32 bits, so a pair costs 4 bytes of list and of
 /// memory traffic in the pair loops (a build refuses more than 2^32 - 1 particles).
 using NeighbourIndex = std::uint32_t;
+
+struct CandidateColumns;
+
+namespace detail {
+/// One thread's scratch of the neighbour search, kept between builds (no page faults on rebuild).
+struct SearchScratch {
+    ScratchBuffer<NeighbourIndex> lists;                ///< the thread's lists, one after another
+    ScratchBuffer<NeighbourIndex> candidates, merging;  ///< a cell's candidate indices
+    ScratchBuffer<Real> x[3], h;                        ///< a cell's candidates, in columns
+    std::vector<std::uint64_t> bitmap;                  ///< zero between uses
+    std::vector<std::size_t> runs;
+    std::vector<std::pair<Index, Index>> ranges;        ///< a cell's candidates as ranges of the grid order
+};
+}  // namespace detail
 
 template <int D>
 class NeighbourList {
@@ -137,6 +141,9 @@ public:
     /// Candidates the last build tested (distance tests), over the owned particles: the search's
     /// work; listed pairs / distanceTests() is its yield.
     std::size_t distanceTests() const { return distanceTests_; }
+    /// Of each owned particle's listed neighbours at the last build, those within the support,
+    /// |x_i - x_j| < support * max(h_i, h_j) (NeighbourWatch's counts, found by the search).
+    const std::vector<Index>& supportCounts() const { return supportCounts_; }
 
     /// Permutation (new[k] = old[perm[k]]) that orders the particles of each range [begin, end)
     /// by grid cell along a Hilbert curve of cells of size cellSize (increasing old index within
@@ -148,7 +155,17 @@ public:
 
 private:
     /// Fill pushedStart_ and pushed_ for the levels of the build (cells: their occupied cells).
-    void pushRanges(Index cells);
+    void pushRanges(const std::vector<Vector>& x, Index cells);
+    /// The lists of the owned particles from the levels' grids (sortedIndex_ filled).
+    void findNeighbours(const std::vector<Vector>& x, const std::vector<Real>& h);
+    /// Particle i's list from its cell's candidates (columns c): appended to the thread's lists.
+    /// The lists of the owned particles of cell c (numbered over all levels, sortedIndex_ filled),
+    /// appended to the thread's scratch; returns the distance tests.
+    std::size_t searchCell(Index c, const std::vector<Vector>& x, const std::vector<Real>& h,
+                           detail::SearchScratch& scratch, int thread);
+    /// Particle i's list from its cell's candidates c, appended to the thread's lists.
+    void listNeighbours(Index i, const Vector& xi, Real hi, const CandidateColumns& c, detail::SearchScratch& scratch,
+                        int thread);
 
     Settings settings_;
     Index nOwned_ = 0;
@@ -159,6 +176,7 @@ private:
     std::size_t builds_ = 0;
     std::size_t distanceTests_ = 0;
     std::vector<Index> offsets_ = std::vector<Index>(1, 0);
+    std::vector<Index> supportCounts_;
     std::vector<NeighbourIndex> neighbours_;
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
@@ -170,7 +188,7 @@ private:
         CellGrid<D> grid;
     };
     // Search scratch, kept between builds (freed by releaseScratch).
-    std::vector<detail::NeighbourCandidate<D>> sorted_;    ///< particles, level by level in grid order
+    std::vector<NeighbourIndex> sortedIndex_;              ///< particles, level by level in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
     std::vector<Level> levels_;                            ///< the first levelCount_ in use (the rest kept for reuse)
     int levelCount_ = 0;
@@ -181,7 +199,7 @@ private:
     /// cell c (numbered over all levels) at pushedStart_[c] .. pushedStart_[c + 1].
     std::vector<Index> pushedStart_;
     std::vector<std::pair<Index, Index>> pushed_;
-    std::vector<ScratchBuffer<NeighbourIndex>> scratch_;   ///< per thread
+    std::vector<detail::SearchScratch> scratch_;           ///< per thread
 };
 
 extern template class NeighbourList<1>;

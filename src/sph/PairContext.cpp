@@ -55,7 +55,7 @@ void PairContext<D>::buildNeighbours(ParticleStore<D>& store) {
     const auto& hs = scalar(store, "h");
     list_.build(x, hs, support_, n);
     if (!instability_ && store.has("neighbours"))
-        instability_ = watch_.check(list_, x, hs, support_, store.label("neighbours"));
+        instability_ = watch_.check(list_.supportCounts(), store.label("neighbours"));  // counted by the search
 }
 
 template <int D>
