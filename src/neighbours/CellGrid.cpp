@@ -151,6 +151,10 @@ void CellGrid<D>::bin(const std::vector<Vector>& x, const Vector& boxLo, const V
             keys_[i] = linearKey(cellOf(x[i]));
             order_[i] = i;
         }
+        if (!hashed_ && nCells <= static_cast<std::uint64_t>(n)) {
+            countingSortByCell(nCells);
+            return;
+        }
         radixSortPairs(keys_, order_, bitWidth(nCells - 1), keyScratch_, orderScratch_);
         keys = keys_.data();
     } else {
@@ -234,11 +238,51 @@ void CellGrid<D>::bin(const std::vector<Vector>& x, const Vector& boxLo, const V
 }
 
 template <int D>
+void CellGrid<D>::countingSortByCell(std::uint64_t nCells) {
+    const Index n = static_cast<Index>(order_.size());
+    cellStart_.resize(nCells + 1);
+    Index* start = cellStart_.data();
+    const std::uint64_t* keys = keys_.data();
+    Index* order = order_.data();
+#pragma omp parallel if (n >= parallelMinimum)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+        histogram_.assign(static_cast<std::size_t>(nt) * nCells, 0);
+        Index* count = histogram_.data() + static_cast<std::size_t>(t) * nCells;
+        const Index lo = n * t / nt, hi = n * (t + 1) / nt;
+        for (Index i = lo; i < hi; ++i) ++count[keys[i]];
+#pragma omp barrier
+#pragma omp single
+        {
+            // exclusive prefix over (cell, thread): each cell's particles by thread block, so by index
+            Index running = 0;
+            for (std::uint64_t c = 0; c < nCells; ++c) {
+                start[c] = running;
+                for (int s = 0; s < nt; ++s) {
+                    Index& at = histogram_[static_cast<std::size_t>(s) * nCells + c];
+                    const Index size = at;
+                    at = running;
+                    running += size;
+                }
+            }
+            start[nCells] = running;
+        }
+        for (Index i = lo; i < hi; ++i) order[count[keys[i]]++] = i;
+    }
+    cellBegin_.clear();
+    for (std::uint64_t c = 0; c < nCells; ++c)
+        if (start[c + 1] > start[c]) cellBegin_.push_back(start[c]);
+    occupied_ = static_cast<Index>(cellBegin_.size());
+    cellBegin_.push_back(n);
+}
+
+template <int D>
 std::size_t CellGrid<D>::bytes() const {
     return order_.capacity() * sizeof(Index) +
            (cellStart_.capacity() + cellBegin_.capacity()) * sizeof(Index) + table_.capacity() * sizeof(Slot) +
            (keys_.capacity() + keyScratch_.capacity()) * sizeof(std::uint64_t) +
-           orderScratch_.capacity() * sizeof(Index);
+           (orderScratch_.capacity() + histogram_.capacity()) * sizeof(Index);
 }
 
 template <int D>
@@ -246,6 +290,7 @@ void CellGrid<D>::releaseScratch() {
     std::vector<std::uint64_t>().swap(keys_);
     std::vector<std::uint64_t>().swap(keyScratch_);
     std::vector<Index>().swap(orderScratch_);
+    std::vector<Index>().swap(histogram_);
 }
 
 template class CellGrid<1>;

@@ -6,7 +6,8 @@
 ///   cells adjacent to c. Build is O(N) and parallel: integer cell coordinates, a linear cell key,
 ///   a stable radix sort of (key, particle) pairs, then
 ///     - dense grid (cells <= maxCellsPerParticle * N): a CSR array of cell starts over all
-///       cells, filled in parallel from the sorted keys; the 3^(D-1) rows of adjacent cells are
+///       cells, filled in parallel from the sorted keys (with at most one cell a particle, the
+///       sort is one counting sort, per-thread histograms, which gives the cell starts too); the 3^(D-1) rows of adjacent cells are
 ///       each one contiguous run of the sorted particles;
 ///     - hashed grid (more cells than that, e.g. a compact cloud plus far outliers): only the
 ///       occupied cells, found through an open-addressing hash table keyed by the cell's
@@ -145,6 +146,9 @@ private:
     }
     /// The particles of the cells row[0] in [x0, x1] of one row: one range (empty: b >= e).
     std::pair<Index, Index> rowRange(Cell row, std::int64_t x0, std::int64_t x1) const;
+    /// Dense grids of at most one cell a particle: order_ and cellStart_ by a stable counting
+    /// sort of the cell keys (keys_), and the occupied cells from cellStart_.
+    void countingSortByCell(std::uint64_t nCells);
     void bin(const std::vector<Vector>& x, const Vector& lo, const Vector& hi, const Vector& origin, Real cellSize,
              Real maxCellsPerParticle);
     const Slot* find(const Cell& c) const {
@@ -171,6 +175,7 @@ private:
     std::uint64_t mask_ = 0;
     std::vector<std::uint64_t> keys_, keyScratch_;
     std::vector<Index> orderScratch_;
+    std::vector<Index> histogram_;  ///< counting sort: per thread, per cell
     std::vector<Cell> cells_;  ///< wide grids only, during the build
 };
 

@@ -241,10 +241,21 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
         pushRanges(x, cells);
         findNeighbours(x, h);
     }
-    x0_.assign(x.begin(), x.end());
-    h0_.assign(h.begin(), h.end());
+    saveBuildState(x, h);
     built_ = true;
     ++builds_;
+}
+
+template <int D>
+void NeighbourList<D>::saveBuildState(const std::vector<Vector>& x, const std::vector<Real>& h) {
+    const Index n = static_cast<Index>(x.size());
+    x0_.resize(x.size());
+    h0_.resize(h.size());
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+    for (Index i = 0; i < n; ++i) {
+        x0_[i] = x[i];
+        h0_[i] = h[i];
+    }
 }
 
 template <int D>
@@ -304,13 +315,18 @@ void NeighbourList<D>::findNeighbours(const std::vector<Vector>& x, const std::v
         }
         const int t = omp_get_thread_num();
         detail::SearchScratch& scratch = scratch_[t];
-        scratch.lists.clear();
+        // room for an eighth more than the last build's lists, else half more: lists that grow
+        // between builds (compression) seldom reallocate (page faults cost more than the search)
+        const std::size_t last = scratch.lists.size();
+        scratch.lists.clearAndReserve(scratch.lists.capacity() < last + last / 8 ? last + last / 2 : 0);
 #pragma omp for schedule(dynamic, 16)
         for (Index c = 0; c < cells; ++c) tests += searchCell(c, x, h, scratch, t);
 #pragma omp single
         {
             for (Index i = 0; i < nOwned_; ++i) offsets_[i + 1] += offsets_[i];
-            neighbours_.resize(static_cast<std::size_t>(offsets_[nOwned_]));
+            const auto pairs = static_cast<std::size_t>(offsets_[nOwned_]);
+            if (pairs > neighbours_.capacity()) neighbours_.reserve(pairs + pairs / 2);
+            neighbours_.resize(pairs);
         }
 #pragma omp for schedule(static)
         for (Index i = 0; i < nOwned_; ++i) {

@@ -154,6 +154,8 @@ public:
                                            const std::vector<std::pair<Index, Index>>& ranges, Real cellSize);
 
 private:
+    /// x0_ and h0_: the positions and h of the build, for needsRebuild.
+    void saveBuildState(const std::vector<Vector>& x, const std::vector<Real>& h);
     /// Fill pushedStart_ and pushed_ for the levels of the build (cells: their occupied cells).
     void pushRanges(const std::vector<Vector>& x, Index cells);
     /// The lists of the owned particles from the levels' grids (sortedIndex_ filled).

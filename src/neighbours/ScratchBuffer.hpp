@@ -48,6 +48,14 @@ public:
         }
         size_ = size;
     }
+    /// Empty, with room for at least `capacity` entries (contents dropped, not copied).
+    void clearAndReserve(std::size_t capacity) {
+        size_ = 0;
+        if (capacity <= capacity_) return;
+        data_.reset();
+        data_.reset(new T[capacity]);
+        capacity_ = capacity;
+    }
     /// Give the memory back.
     void release() {
         data_.reset();
