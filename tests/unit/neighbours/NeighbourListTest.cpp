@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -181,6 +182,84 @@ TYPED_TEST(NeighbourListTest, variableSmoothingLengthOverAFactorOfTenMatchesBrut
     for (Index j : l5) {
         const auto lj = listOf(list, j);
         EXPECT_TRUE(std::binary_search(lj.begin(), lj.end(), Index(5))) << "pair (5, " << j << ") not symmetric";
+    }
+}
+
+TYPED_TEST(NeighbourListTest, listsAndSupportCountsMatchBruteForceInEveryParticleOrder) {
+    // The search sorts each cell's candidates by index: nothing to do in an order that follows
+    // the cells, a bitmap where the candidates span few indices (a lattice row by row, or
+    // spatially sorted particles), a merge of the cells' runs in random order. Each must give
+    // the brute force's lists, with h over a factor 8 (several grid levels) and with one h;
+    // the pairs within the support (skin 0) are counted by the search for the neighbour watch.
+    constexpr int D = TestFixture::D;
+    const int side = D == 1 ? 3000 : (D == 2 ? 60 : 15);
+    const Index n = static_cast<Index>(std::pow(side, D));
+    std::mt19937_64 rng(71 + D);
+    std::uniform_real_distribution<Real> jitter(-0.2, 0.2), u(0, 1);
+    Points<D> lattice(n);  // row by row, direction 0 fastest
+    for (Index c = 0; c < n; ++c)
+        for (int d = 0, code = static_cast<int>(c); d < D; ++d, code /= side) lattice[c][d] = code % side + jitter(rng);
+    std::vector<Real> varied(n);
+    for (auto& hi : varied) hi = 1.3 * std::pow(8.0, u(rng) - 0.5);
+    const auto sortedOrder = NeighbourList<D>::spatialOrder(lattice, {{0, n}}, 2.6);
+    std::vector<Index> randomOrder(n);
+    std::iota(randomOrder.begin(), randomOrder.end(), Index(0));
+    std::shuffle(randomOrder.begin(), randomOrder.end(), rng);
+    std::vector<Index> identity(n);
+    std::iota(identity.begin(), identity.end(), Index(0));
+    std::shuffle(randomOrder.begin(), randomOrder.end(), rng);
+    for (const bool oneH : {true, false}) {
+        for (const std::vector<Index>* order : std::vector<const std::vector<Index>*>{&identity, &sortedOrder, &randomOrder}) {
+            Points<D> x(n);
+            std::vector<Real> h(n);
+            for (Index k = 0; k < n; ++k) {
+                const Index from = (*order)[k];
+                x[k] = lattice[from];
+                h[k] = oneH ? 1.3 : varied[from];
+            }
+            const Index nOwned = n - n / 10;  // the rest as ghosts
+            NeighbourList<D> list({.skinFraction = 0.2});
+            list.build(x, h, TestFixture::support, nOwned);
+            EXPECT_GT(TestFixture::expectMatchesBruteForce(list, x, h, nOwned), 2);
+            const auto within = bruteForceNeighbours<D>(x, h, TestFixture::support, 0, nOwned);
+            ASSERT_EQ(list.supportCounts().size(), static_cast<std::size_t>(nOwned));
+            for (Index i = 0; i < nOwned; ++i)
+                ASSERT_EQ(list.supportCounts()[i], static_cast<Index>(within[i].size())) << "particle " << i;
+        }
+    }
+}
+
+TYPED_TEST(NeighbourListTest, randomOrderOfManyParticlesListsThePairsOfTheLatticeOrder) {
+    // Random order over some 40000 particles: a cell's candidates span too many indices for the
+    // bitmap and are merged; the lattice order row by row takes the bitmap. The same pairs.
+    constexpr int D = TestFixture::D;
+    const int side = D == 1 ? 40000 : (D == 2 ? 200 : 34);
+    const Index n = static_cast<Index>(std::pow(side, D));
+    std::mt19937_64 rng(81 + D);
+    std::uniform_real_distribution<Real> jitter(-0.2, 0.2), u(0, 1);
+    Points<D> lattice(n), shuffled(n);
+    for (Index c = 0; c < n; ++c)
+        for (int d = 0, code = static_cast<int>(c); d < D; ++d, code /= side) lattice[c][d] = code % side + jitter(rng);
+    std::vector<Real> h(n), hShuffled(n);
+    for (auto& hi : h) hi = 1.3 * std::pow(4.0, u(rng) - 0.5);
+    std::vector<Index> order(n);
+    std::iota(order.begin(), order.end(), Index(0));
+    std::shuffle(order.begin(), order.end(), rng);
+    for (Index k = 0; k < n; ++k) {
+        shuffled[k] = lattice[order[k]];
+        hShuffled[k] = h[order[k]];
+    }
+    NeighbourList<D> inLattice({.skinFraction = 0.2}), inRandom({.skinFraction = 0.2});
+    inLattice.build(lattice, h, TestFixture::support, n);
+    inRandom.build(shuffled, hShuffled, TestFixture::support, n);
+    EXPECT_GT(inLattice.meanNeighbours(), 2);
+    for (Index k = 0; k < n; ++k) {
+        auto got = listOf(inRandom, k);
+        EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
+        for (auto& j : got) j = order[j];
+        std::sort(got.begin(), got.end());
+        ASSERT_EQ(got, listOf(inLattice, order[k])) << "particle " << order[k];
+        ASSERT_EQ(inRandom.supportCounts()[k], inLattice.supportCounts()[order[k]]);
     }
 }
 
