@@ -16,7 +16,8 @@ namespace era {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <int Dim>
+/// Uniform: every candidate's h is hi (max(h_i, h_j) = h_i, the radii the same in every lane).
+template <int Dim, bool Uniform>
 KeptCandidates keep(const CandidateColumns& c, const double* xi, double hi, std::uint32_t i, double reachFactor,
                     double support, std::uint32_t* out) {
     const hn::ScalableTag<double> d;
@@ -26,6 +27,8 @@ KeptCandidates keep(const CandidateColumns& c, const double* xi, double hi, std:
     V x0[Dim];
     for (int a = 0; a < Dim; ++a) x0[a] = hn::Set(d, xi[a]);
     const V hI = hn::Set(d, hi), factor = hn::Set(d, reachFactor), s = hn::Set(d, support);
+    const V reachI = hn::Mul(factor, hI), radiusI = hn::Mul(s, hI);
+    const V reach2I = hn::Mul(reachI, reachI), radius2I = hn::Mul(radiusI, radiusI);
     const auto self = hn::Set(du, i);
     std::size_t listed = 0, within = 0;
     for (std::size_t k = 0; k < c.count; k += lanes) {
@@ -36,11 +39,16 @@ KeptCandidates keep(const CandidateColumns& c, const double* xi, double hi, std:
             delta = hn::Sub(hn::LoadU(d, c.x[a] + k), x0[a]);
             r2 = hn::Add(r2, hn::Mul(delta, delta));
         }
-        const V hMax = hn::Max(hn::LoadU(d, c.h + k), hI);
-        const V reach = hn::Mul(factor, hMax), radius = hn::Mul(s, hMax);
-        within += hn::CountTrue(d, hn::Lt(r2, hn::Mul(radius, radius)));
+        V reach2 = reach2I, radius2 = radius2I;
+        if constexpr (!Uniform) {
+            const V hMax = hn::Max(hn::LoadU(d, c.h + k), hI);
+            const V reach = hn::Mul(factor, hMax), radius = hn::Mul(s, hMax);
+            reach2 = hn::Mul(reach, reach);
+            radius2 = hn::Mul(radius, radius);
+        }
+        within += hn::CountTrue(d, hn::Lt(r2, radius2));
         std::uint8_t bits[8] = {};
-        hn::StoreMaskBits(d, hn::Lt(r2, hn::Mul(reach, reach)), bits);
+        hn::StoreMaskBits(d, hn::Lt(r2, reach2), bits);
         const auto j = hn::LoadU(du, c.j + k);
         const auto kept = hn::And(hn::LoadMaskBits(du, bits), hn::Ne(j, self));
         // compressed in a register and stored whole (a compressing store is slow on some cores)
@@ -51,11 +59,18 @@ KeptCandidates keep(const CandidateColumns& c, const double* xi, double hi, std:
     return {listed, within - 1};
 }
 
+template <int Dim>
+KeptCandidates keepIn(const CandidateColumns& c, const double* xi, double hi, std::uint32_t i, double reachFactor,
+                      double support, std::uint32_t* out) {
+    return c.uniformH ? keep<Dim, true>(c, xi, hi, i, reachFactor, support, out)
+                      : keep<Dim, false>(c, xi, hi, i, reachFactor, support, out);
+}
+
 KeptCandidates KeepCandidatesEntry(int dim, const CandidateColumns& c, const double* xi, double hi, std::uint32_t i,
                                    double reachFactor, double support, std::uint32_t* out) {
-    if (dim == 1) return keep<1>(c, xi, hi, i, reachFactor, support, out);
-    if (dim == 2) return keep<2>(c, xi, hi, i, reachFactor, support, out);
-    return keep<3>(c, xi, hi, i, reachFactor, support, out);
+    if (dim == 1) return keepIn<1>(c, xi, hi, i, reachFactor, support, out);
+    if (dim == 2) return keepIn<2>(c, xi, hi, i, reachFactor, support, out);
+    return keepIn<3>(c, xi, hi, i, reachFactor, support, out);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -29,6 +29,7 @@ struct CandidateColumns {
     const double* h = nullptr;
     const std::uint32_t* j = nullptr;
     std::size_t count = 0;
+    bool uniformH = false;  ///< every candidate has the same h (the radii are then the same in every lane)
 };
 
 /// What keepCandidates found for one particle.

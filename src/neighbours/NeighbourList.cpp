@@ -385,9 +385,13 @@ std::size_t NeighbourList<D>::searchCell(Index c, const std::vector<Vector>& x, 
     for (int d = 0; d < D; ++d) scratch.x[d].resize(padded);
     scratch.h.resize(padded);
     const NeighbourIndex* j = scratch.candidates.data();
+    Real hLo = h[j[0]], hHi = hLo;
     for (std::size_t q = 0; q < m; ++q) {
         for (int d = 0; d < D; ++d) scratch.x[d].data()[q] = x[j[q]][d];
-        scratch.h.data()[q] = h[j[q]];
+        const Real hj = h[j[q]];
+        scratch.h.data()[q] = hj;
+        hLo = std::min(hLo, hj);
+        hHi = std::max(hHi, hj);
     }
     for (std::size_t q = m; q < padded; ++q) {
         for (int d = 0; d < D; ++d) scratch.x[d].data()[q] = std::numeric_limits<Real>::infinity();
@@ -399,6 +403,7 @@ std::size_t NeighbourList<D>::searchCell(Index c, const std::vector<Vector>& x, 
     columns.h = scratch.h.data();
     columns.j = scratch.candidates.data();
     columns.count = padded;
+    columns.uniformH = hLo == hHi;
 
     std::size_t tests = 0;
     for (Index k = kb0; k < ke0; ++k) {
