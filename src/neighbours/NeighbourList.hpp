@@ -22,17 +22,18 @@
 ///   factor F, one grid of the largest cut-off made it test ~F^D times too many). With h within a
 ///   factor 2 there is one level, the grid of the single cut-off.
 ///
-///   Build: O(N) parallel binning per level (CellGrid: radix sort by cell, dense or hashed
-///   cells), then, in parallel over the occupied cells of all levels, the candidates are gathered
-///   once per cell and merged into index order; each particle of the cell keeps those that pass a
-///   branch-free distance test, so its list comes out sorted (a cell of one or two owned
-///   particles, as fine levels have, reads the candidates in place and sorts each kept list
-///   instead). Lists go to per-thread scratch and
-///   are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
-///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
-///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
-///   10^6 particles, cores otherwise idle): 0.23 s on one thread, 0.15 s on two when the
-///   particles are spatially sorted; 0.34 s / 0.21 s in random order.
+///   Build: O(N) parallel binning per level (CellGrid: one counting sort by cell, or a radix
+///   sort, dense or hashed cells), then, in parallel over the occupied cells of all levels, the
+///   candidates' indices are gathered once per cell and put in increasing order (already so when
+///   the particle order follows the cells, else through a bitmap when they span few indices, as
+///   in a lattice or a spatially sorted order, else by a merge of the cells' runs), their
+///   positions and h copied into columns; each particle of the cell then keeps those that pass
+///   the distance test, a vector of candidates at a time (CandidateLanes, the scalar arithmetic
+///   without fused multiply-adds), so its list comes out sorted, and counts those within the
+///   support for the neighbour watch. Lists go to per-thread scratch and are copied into the
+///   CSR array after one prefix sum (32-bit indices in both). The scratch is kept for the next
+///   build, with room for lists that grow (page faults cost more than the search;
+///   releaseScratch()).
 ///
 ///   Reuse (Verlet 1967), per particle: let d_i = |x_i - x_i(build)| and g_i = max(h_i - h_i(build), 0).
 ///   A pair (i, j) not listed had r_build >= (1 + f) s M, M = max of the two h at the build; now
@@ -124,7 +125,7 @@ public:
     double meanNeighbours() const;
     std::size_t builds() const { return builds_; }  ///< number of builds so far
     std::size_t bytes() const;                      ///< memory held (lists, grid, saved state, scratch)
-    /// Of bytes(): the search scratch kept for the next build (~4 bytes a pair + ~48 a particle;
+    /// Of bytes(): the search scratch kept for the next build (~4 to 6 bytes a pair + ~20 a particle;
     /// the grid's sort scratch, 24 bytes a particle, is counted in bytes() only).
     std::size_t scratchBytes() const;
     /// Free the search and grid scratch (the next build allocates it again, with page faults).
