@@ -55,15 +55,40 @@ void mergeRuns(ScratchBuffer<NeighbourIndex>& a, ScratchBuffer<NeighbourIndex>& 
     }
 }
 
-/// Sort the distinct indices j[0 .. m), all in [lo, lo + 64 words), through a bitmap of zeros
-/// (left zero).
-void bitmapSort(NeighbourIndex* j, std::size_t m, NeighbourIndex lo, std::size_t words, std::vector<std::uint64_t>& bitmap) {
+/// The candidates of a cell, ranges of the grid order's indices: their extremes and whether
+/// they come in increasing order as they are.
+struct CandidateSpan {
+    NeighbourIndex lo = 0, hi = 0;
+    bool ascending = true;
+};
+
+CandidateSpan spanOf(const std::vector<std::pair<Index, Index>>& ranges, const NeighbourIndex* index) {
+    CandidateSpan span{std::numeric_limits<NeighbourIndex>::max(), 0, true};
+    NeighbourIndex last = 0;
+    bool first = true;
+    for (const auto& [kb, ke] : ranges)
+        for (Index k = kb; k < ke; ++k) {
+            const NeighbourIndex j = index[k];
+            span.ascending &= first || j > last;
+            first = false;
+            last = j;
+            span.lo = std::min(span.lo, j);
+            span.hi = std::max(span.hi, j);
+        }
+    return span;
+}
+
+/// The distinct indices of the ranges, all in [lo, lo + 64 words), in increasing order into j,
+/// through a bitmap of zeros (left zero).
+void bitmapSort(const std::vector<std::pair<Index, Index>>& ranges, const NeighbourIndex* index, NeighbourIndex lo,
+                std::size_t words, std::vector<std::uint64_t>& bitmap, NeighbourIndex* j) {
     if (bitmap.size() < words) bitmap.resize(words, 0);
     std::uint64_t* bits = bitmap.data();
-    for (std::size_t q = 0; q < m; ++q) {
-        const NeighbourIndex k = j[q] - lo;
-        bits[k >> 6] |= std::uint64_t(1) << (k & 63);
-    }
+    for (const auto& [kb, ke] : ranges)
+        for (Index k = kb; k < ke; ++k) {
+            const NeighbourIndex q = index[k] - lo;
+            bits[q >> 6] |= std::uint64_t(1) << (q & 63);
+        }
     std::size_t out = 0;
     for (std::size_t w = 0; w < words; ++w) {
         std::uint64_t word = bits[w];
@@ -74,24 +99,21 @@ void bitmapSort(NeighbourIndex* j, std::size_t m, NeighbourIndex lo, std::size_t
     }
 }
 
-/// Sort a cell's candidate indices (distinct, ascending runs: one per cell of the grid order):
-/// nothing to do when they already are, a bitmap when they span few indices (as spatially
-/// sorted particles do), else a merge of the runs.
-void sortCandidates(detail::SearchScratch& s) {
-    NeighbourIndex* j = s.candidates.data();
-    const std::size_t m = s.candidates.size();
-    if (m < 2) return;
-    bool ascending = true;
-    NeighbourIndex lo = j[0], hi = j[0];
-    for (std::size_t q = 1; q < m; ++q) {
-        ascending &= j[q] > j[q - 1];
-        lo = std::min(lo, j[q]);
-        hi = std::max(hi, j[q]);
+/// A cell's candidates (the ranges of the grid order, m indices, distinct, one ascending run a
+/// grid cell) into s.candidates in increasing index order: copied when they already are, through
+/// a bitmap when they span few indices (a lattice, a spatially sorted order), else merged.
+void sortedCandidates(const std::vector<std::pair<Index, Index>>& ranges, const NeighbourIndex* index, std::size_t m,
+                      detail::SearchScratch& s) {
+    s.candidates.resize(m);
+    const CandidateSpan span = spanOf(ranges, index);
+    const std::size_t words = (span.hi - span.lo) / 64 + 1;
+    if (!span.ascending && words <= 4 * m + 64) {
+        bitmapSort(ranges, index, span.lo, words, s.bitmap, s.candidates.data());
+        return;
     }
-    if (ascending) return;
-    const std::size_t words = (hi - lo) / 64 + 1;
-    if (words <= 4 * m + 64) bitmapSort(j, m, lo, words, s.bitmap);
-    else mergeRuns(s.candidates, s.merging, s.runs);
+    NeighbourIndex* to = s.candidates.data();
+    for (const auto& [kb, ke] : ranges) to = std::copy(index + kb, index + ke, to);
+    if (!span.ascending) mergeRuns(s.candidates, s.merging, s.runs);
 }
 
 constexpr Real maxCellsPerSide = 1099511627776.0;  // 2^40, as CellGrid
@@ -376,10 +398,7 @@ std::size_t NeighbourList<D>::searchCell(Index c, const std::vector<Vector>& x, 
 
     // In increasing index order (so is each list then), in columns padded with lanes that pass
     // no test.
-    scratch.candidates.resize(m);
-    NeighbourIndex* to = scratch.candidates.data();
-    for (const auto& [kb, ke] : ranges) to = std::copy(index + kb, index + ke, to);
-    sortCandidates(scratch);
+    sortedCandidates(ranges, index, m, scratch);
     const std::size_t padded = (m + candidateLanePadding - 1) / candidateLanePadding * candidateLanePadding;
     scratch.candidates.resize(padded);
     for (int d = 0; d < D; ++d) scratch.x[d].resize(padded);
