@@ -22,17 +22,18 @@
 ///   factor F, one grid of the largest cut-off made it test ~F^D times too many). With h within a
 ///   factor 2 there is one level, the grid of the single cut-off.
 ///
-///   Build: O(N) parallel binning per level (CellGrid: radix sort by cell, dense or hashed
-///   cells), then, in parallel over the occupied cells of all levels, the candidates are gathered
-///   once per cell and merged into index order; each particle of the cell keeps those that pass a
-///   branch-free distance test, so its list comes out sorted (a cell of one or two owned
-///   particles, as fine levels have, reads the candidates in place and sorts each kept list
-///   instead). Lists go to per-thread scratch and
-///   are copied into the CSR array after one prefix sum (32-bit indices in both). The scratch is
-///   kept for the next build (no page faults on rebuild; ~4 bytes a pair, releaseScratch()).
-///   Measured on this project's 2-core machine (NeighbourBenchmarkTest, 2D, 25 neighbours,
-///   10^6 particles, cores otherwise idle): 0.23 s on one thread, 0.15 s on two when the
-///   particles are spatially sorted; 0.34 s / 0.21 s in random order.
+///   Build: O(N) parallel binning per level (CellGrid: one counting sort by cell, or a radix
+///   sort, dense or hashed cells), then, in parallel over the occupied cells of all levels, the
+///   candidates' indices are gathered once per cell and put in increasing order (already so when
+///   the particle order follows the cells, else through a bitmap when they span few indices, as
+///   in a lattice or a spatially sorted order, else by a merge of the cells' runs), their
+///   positions and h copied into columns; each particle of the cell then keeps those that pass
+///   the distance test, a vector of candidates at a time (CandidateLanes, the scalar arithmetic
+///   without fused multiply-adds), so its list comes out sorted, and counts those within the
+///   support for the neighbour watch. Lists go to per-thread scratch and are copied into the
+///   CSR array after one prefix sum (32-bit indices in both). The scratch is kept for the next
+///   build, with room for lists that grow (page faults cost more than the search;
+///   releaseScratch()).
 ///
 ///   Reuse (Verlet 1967), per particle: let d_i = |x_i - x_i(build)| and g_i = max(h_i - h_i(build), 0).
 ///   A pair (i, j) not listed had r_build >= (1 + f) s M, M = max of the two h at the build; now
@@ -72,19 +73,23 @@
 
 namespace era {
 
-namespace detail {
-/// A particle as the neighbour search reads it, in grid order: one cache stream.
-template <int D>
-struct NeighbourCandidate {
-    typename Dim<D>::Vector x;
-    Real reach;  ///< (1 + skinFraction) * support * h: the cut-off of its pairs with smaller h
-    Index j;     ///< particle index
-};
-}  // namespace detail
-
 /// A neighbour's index in the CSR lists: 32 bits, so a pair costs 4 bytes of list and of
 /// memory traffic in the pair loops (a build refuses more than 2^32 - 1 particles).
 using NeighbourIndex = std::uint32_t;
+
+struct CandidateColumns;
+
+namespace detail {
+/// One thread's scratch of the neighbour search, kept between builds (no page faults on rebuild).
+struct SearchScratch {
+    ScratchBuffer<NeighbourIndex> lists;                ///< the thread's lists, one after another
+    ScratchBuffer<NeighbourIndex> candidates, merging;  ///< a cell's candidate indices
+    ScratchBuffer<Real> x[3], h;                        ///< a cell's candidates, in columns
+    std::vector<std::uint64_t> bitmap;                  ///< zero between uses
+    std::vector<std::size_t> runs;
+    std::vector<std::pair<Index, Index>> ranges;        ///< a cell's candidates as ranges of the grid order
+};
+}  // namespace detail
 
 template <int D>
 class NeighbourList {
@@ -120,7 +125,7 @@ public:
     double meanNeighbours() const;
     std::size_t builds() const { return builds_; }  ///< number of builds so far
     std::size_t bytes() const;                      ///< memory held (lists, grid, saved state, scratch)
-    /// Of bytes(): the search scratch kept for the next build (~4 bytes a pair + ~48 a particle;
+    /// Of bytes(): the search scratch kept for the next build (~4 to 6 bytes a pair + ~20 a particle;
     /// the grid's sort scratch, 24 bytes a particle, is counted in bytes() only).
     std::size_t scratchBytes() const;
     /// Free the search and grid scratch (the next build allocates it again, with page faults).
@@ -137,6 +142,9 @@ public:
     /// Candidates the last build tested (distance tests), over the owned particles: the search's
     /// work; listed pairs / distanceTests() is its yield.
     std::size_t distanceTests() const { return distanceTests_; }
+    /// Of each owned particle's listed neighbours at the last build, those within the support,
+    /// |x_i - x_j| < support * max(h_i, h_j) (NeighbourWatch's counts, found by the search).
+    const std::vector<Index>& supportCounts() const { return supportCounts_; }
 
     /// Permutation (new[k] = old[perm[k]]) that orders the particles of each range [begin, end)
     /// by grid cell along a Hilbert curve of cells of size cellSize (increasing old index within
@@ -147,8 +155,20 @@ public:
                                            const std::vector<std::pair<Index, Index>>& ranges, Real cellSize);
 
 private:
+    /// x0_ and h0_: the positions and h of the build, for needsRebuild.
+    void saveBuildState(const std::vector<Vector>& x, const std::vector<Real>& h);
     /// Fill pushedStart_ and pushed_ for the levels of the build (cells: their occupied cells).
-    void pushRanges(Index cells);
+    void pushRanges(const std::vector<Vector>& x, Index cells);
+    /// The lists of the owned particles from the levels' grids (sortedIndex_ filled).
+    void findNeighbours(const std::vector<Vector>& x, const std::vector<Real>& h);
+    /// Particle i's list from its cell's candidates (columns c): appended to the thread's lists.
+    /// The lists of the owned particles of cell c (numbered over all levels, sortedIndex_ filled),
+    /// appended to the thread's scratch; returns the distance tests.
+    std::size_t searchCell(Index c, const std::vector<Vector>& x, const std::vector<Real>& h,
+                           detail::SearchScratch& scratch, int thread);
+    /// Particle i's list from its cell's candidates c, appended to the thread's lists.
+    void listNeighbours(Index i, const Vector& xi, Real hi, const CandidateColumns& c, detail::SearchScratch& scratch,
+                        int thread);
 
     Settings settings_;
     Index nOwned_ = 0;
@@ -159,6 +179,7 @@ private:
     std::size_t builds_ = 0;
     std::size_t distanceTests_ = 0;
     std::vector<Index> offsets_ = std::vector<Index>(1, 0);
+    std::vector<Index> supportCounts_;
     std::vector<NeighbourIndex> neighbours_;
     std::vector<Vector> x0_;   ///< positions at the last build
     std::vector<Real> h0_;     ///< smoothing lengths at the last build
@@ -170,7 +191,7 @@ private:
         CellGrid<D> grid;
     };
     // Search scratch, kept between builds (freed by releaseScratch).
-    std::vector<detail::NeighbourCandidate<D>> sorted_;    ///< particles, level by level in grid order
+    std::vector<NeighbourIndex> sortedIndex_;              ///< particles, level by level in grid order
     std::vector<std::uint64_t> listStart_;                 ///< where each list sits in the scratch
     std::vector<Level> levels_;                            ///< the first levelCount_ in use (the rest kept for reuse)
     int levelCount_ = 0;
@@ -181,7 +202,7 @@ private:
     /// cell c (numbered over all levels) at pushedStart_[c] .. pushedStart_[c + 1].
     std::vector<Index> pushedStart_;
     std::vector<std::pair<Index, Index>> pushed_;
-    std::vector<ScratchBuffer<NeighbourIndex>> scratch_;   ///< per thread
+    std::vector<detail::SearchScratch> scratch_;           ///< per thread
 };
 
 extern template class NeighbourList<1>;
