@@ -13,7 +13,7 @@
 
 namespace era {
 
-class ElasticPerfectlyPlastic final : public StrengthModel {
+class ElasticPerfectlyPlastic final : public PointwiseStrengthModel<ElasticPerfectlyPlastic> {
 public:
     explicit ElasticPerfectlyPlastic(const Dictionary& dict)
         : g_(readShearModulus(dict)), y_(dict.getScalar("yieldStress", Dimensions::pressure())) {
@@ -22,11 +22,7 @@ public:
     }
     std::string type() const override { return "elasticPerfectlyPlastic"; }
     Real shearModulus() const override { return g_; }
-    void yieldStress(Index begin, Index end, const Real*, const Real*, const Real*, const Real*, const Real*,
-                     Real* yield) const override {
-        for (Index i = begin; i < end; ++i) yield[i] = y_;
-    }
-    Real yieldStress(Real, Real, Real, Real, Real) const override { return y_; }
+    Real flowStress(Real, Real, Real, Real, Real) const { return y_; }
 
 private:
     Real g_, y_;

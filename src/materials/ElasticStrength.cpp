@@ -10,16 +10,12 @@
 
 namespace era {
 
-class ElasticStrength final : public StrengthModel {
+class ElasticStrength final : public PointwiseStrengthModel<ElasticStrength> {
 public:
     explicit ElasticStrength(const Dictionary& dict) : g_(readShearModulus(dict)) {}
     std::string type() const override { return "elastic"; }
     Real shearModulus() const override { return g_; }
-    void yieldStress(Index begin, Index end, const Real*, const Real*, const Real*, const Real*, const Real*,
-                     Real* yield) const override {
-        for (Index i = begin; i < end; ++i) yield[i] = great;
-    }
-    Real yieldStress(Real, Real, Real, Real, Real) const override { return great; }
+    Real flowStress(Real, Real, Real, Real, Real) const { return great; }
 
 private:
     Real g_;

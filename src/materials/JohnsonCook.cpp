@@ -25,7 +25,7 @@
 
 namespace era {
 
-class JohnsonCook final : public StrengthModel {
+class JohnsonCook final : public PointwiseStrengthModel<JohnsonCook> {
 public:
     explicit JohnsonCook(const Dictionary& material) : g_(readShearModulus(material)) {
         const Dictionary& d = material.subDict("johnsonCook");
@@ -42,25 +42,26 @@ public:
             throw Error(str() << "Tmelt (" << tMelt_ << " K) must be above Troom (" << tRoom_ << " K)", d.where("Tmelt"));
         cp_ = material.getScalar("heatCapacity", Dimensions::specificHeat());
         if (!(cp_ > 0)) throw Error("heatCapacity must be > 0", material.where("heatCapacity"));
+        zeroStrainPower_ = std::pow(0.0, n_);  // 0, or 1 for n = 0
     }
     std::string type() const override { return "johnsonCook"; }
     Real shearModulus() const override { return g_; }
-    void yieldStress(Index begin, Index end, const Real* epsP, const Real* epsDot, const Real* e, const Real*,
-                     const Real*, Real* yield) const override {
-        for (Index i = begin; i < end; ++i) yield[i] = flowStress(epsP[i], epsDot[i], e[i]);
-    }
-    Real yieldStress(Real epsP, Real epsDot, Real e, Real, Real) const override { return flowStress(epsP, epsDot, e); }
 
-private:
-    Real flowStress(Real epsP, Real epsDot, Real e) const {
-        const Real hardening = a_ + b_ * std::pow(std::max<Real>(epsP, 0), n_);
-        const Real rate = 1 + c_ * std::log(std::max<Real>(epsDot / epsDot0_, 1));
+    /// sigma_y at one point (PointwiseStrengthModel's loop). The power and the logarithm are taken
+    /// only where they are not 0 (no plastic strain; rates at or below epsDot0).
+    Real flowStress(Real epsP, Real epsDot, Real e, Real, Real) const {
+        const Real hardening = epsP > 0 ? a_ + b_ * std::pow(epsP, n_) : a_ + b_ * zeroStrainPower_;
+        const Real relativeRate = epsDot / epsDot0_;
+        const Real rate = relativeRate > 1 ? 1 + c_ * std::log(relativeRate) : 1;
         const Real tStar = std::clamp<Real>(e / (cp_ * (tMelt_ - tRoom_)), 0, 1);
         const Real thermal = tStar > 0 ? 1 - std::pow(tStar, m_) : 1;
         return hardening * rate * thermal;
     }
+
+private:
     Real g_;
     Real a_ = 0, b_ = 0, n_ = 0, c_ = 0, m_ = 1, epsDot0_ = 1, tMelt_ = 0, tRoom_ = 0, cp_ = 1;
+    Real zeroStrainPower_ = 0;  ///< 0^n
 };
 
 ERA_REGISTER(StrengthModel::Registry, JohnsonCook, "johnsonCook")

@@ -39,6 +39,7 @@ public:
     std::string type() const override { return "johnsonCook"; }
     void accumulate(Index begin, Index end, const Real* p, const Real* sigmaEq, const Real* dEpsP, const Real* epsDot,
                     const Real* e, Real* damage) const override {
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
         for (Index i = begin; i < end; ++i) {
             if (p[i] < -spall_) damage[i] = 1;
             if (damage[i] >= 1 || dEpsP[i] <= 0) continue;

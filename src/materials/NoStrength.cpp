@@ -7,17 +7,13 @@
 
 namespace era {
 
-class NoStrength final : public StrengthModel {
+class NoStrength final : public PointwiseStrengthModel<NoStrength> {
 public:
     explicit NoStrength(const Dictionary&) {}
     std::string type() const override { return "none"; }
     bool hasStrength() const override { return false; }
     Real shearModulus() const override { return 0; }
-    void yieldStress(Index begin, Index end, const Real*, const Real*, const Real*, const Real*, const Real*,
-                     Real* yield) const override {
-        for (Index i = begin; i < end; ++i) yield[i] = 0;
-    }
-    Real yieldStress(Real, Real, Real, Real, Real) const override { return 0; }
+    Real flowStress(Real, Real, Real, Real, Real) const { return 0; }
 };
 
 ERA_REGISTER(StrengthModel::Registry, NoStrength, "none")

@@ -24,6 +24,7 @@ public:
     std::string type() const override { return "pressureCutoff"; }
     void accumulate(Index begin, Index end, const Real* p, const Real*, const Real*, const Real*, const Real*,
                     Real* damage) const override {
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
         for (Index i = begin; i < end; ++i)
             if (p[i] < -spall_) damage[i] = 1;
     }

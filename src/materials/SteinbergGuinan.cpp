@@ -29,7 +29,7 @@
 
 namespace era {
 
-class SteinbergGuinan final : public StrengthModel {
+class SteinbergGuinan final : public PointwiseStrengthModel<SteinbergGuinan> {
 public:
     explicit SteinbergGuinan(const Dictionary& material) {
         const Dictionary& d = material.subDict("steinbergGuinan");
@@ -51,14 +51,16 @@ public:
     }
     std::string type() const override { return "steinbergGuinan"; }
     Real shearModulus() const override { return g0_; }
+    bool shearModulusVaries() const override { return true; }
     void shearModulus(Index begin, Index end, const Real* rho, const Real* p, const Real* e, Real* g) const override {
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
         for (Index i = begin; i < end; ++i) g[i] = g0_ * softening(rho[i], p[i], e[i]);
     }
-    void yieldStress(Index begin, Index end, const Real* epsP, const Real*, const Real* e, const Real* rho,
-                     const Real* p, Real* yield) const override {
-        for (Index i = begin; i < end; ++i) yield[i] = flowStress(epsP[i], e[i], rho[i], p[i]);
+    /// Y at one point (PointwiseStrengthModel's loop).
+    Real flowStress(Real epsP, Real, Real e, Real rho, Real p) const {
+        const Real hardening = std::min(yMax_, y0_ * std::pow(1 + beta_ * (std::max<Real>(epsP, 0) + epsI_), n_));
+        return hardening * softening(rho, p, e);
     }
-    Real yieldStress(Real epsP, Real, Real e, Real rho, Real p) const override { return flowStress(epsP, e, rho, p); }
 
 private:
     /// The bracket of G and Y, zero at and above the melting temperature.
@@ -68,10 +70,6 @@ private:
         const Real tMelt = tm0_ * std::exp(2 * a_ * (1 - 1 / eta)) * std::pow(eta, 2 * (gamma0_ - a_ - 1.0 / 3.0));
         if (t >= tMelt) return 0;
         return std::max<Real>(0, 1 + pressureCoefficient_ * p / std::cbrt(eta) - temperatureCoefficient_ * (t - 300));
-    }
-    Real flowStress(Real epsP, Real e, Real rho, Real p) const {
-        const Real hardening = std::min(yMax_, y0_ * std::pow(1 + beta_ * (std::max<Real>(epsP, 0) + epsI_), n_));
-        return hardening * softening(rho, p, e);
     }
     Real g0_, y0_, yMax_, beta_, n_, pressureCoefficient_, temperatureCoefficient_, tm0_, gamma0_, a_, epsI_, tRoom_, rho0_, cp_;
 };

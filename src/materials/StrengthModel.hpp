@@ -6,8 +6,10 @@
 ///   `strength`): `none` (a fluid: no deviatoric stress at all), `elastic` (no yield),
 ///   `elasticPerfectlyPlastic` (constant yield stress), `johnsonCook` and `steinbergGuinan`
 ///   (pressure- and temperature-dependent shear modulus and yield stress). As for the equations
-///   of state, one virtual call per particle set (`yieldStress` loops over the set with the
-///   model's inlined point function).
+///   of state, one virtual call per particle set (`yieldStress` loops over the set, in parallel,
+///   with the model's inlined point function: PointwiseStrengthModel below), never one per
+///   particle; a model whose G is the constant shearModulus() says so (shearModulusVaries), and
+///   the solid stress then takes the constant instead of a filled array.
 ///
 ///   The temperature of the thermal softening terms comes from the specific internal energy,
 ///   T = Troom + e / heatCapacity (e = 0 at room temperature in the initial fields): all of the
@@ -49,6 +51,9 @@ public:
     /// G for particles [begin, end) at their density, pressure and specific internal energy
     /// (the constant shearModulus() unless the model says otherwise).
     virtual void shearModulus(Index begin, Index end, const Real* rho, const Real* p, const Real* e, Real* g) const;
+    /// True when G depends on the state (the array form above is then needed); false when it is
+    /// the constant shearModulus() everywhere.
+    virtual bool shearModulusVaries() const { return false; }
     /// sigma_y for particles [begin, end) from the equivalent plastic strain, the equivalent strain
     /// rate sqrt(2/3 D':D'), the specific internal energy, the density and the pressure.
     virtual void yieldStress(Index begin, Index end, const Real* epsP, const Real* epsDot, const Real* e,
@@ -64,6 +69,23 @@ public:
 protected:
     /// The material's shear modulus `shearModulus`, checked > 0.
     static Real readShearModulus(const Dictionary& material);
+};
+
+/// The set loop of a strength model given by one point function,
+/// Model::flowStress(epsP, epsDot, e, rho, p) (inlined into the loop, which runs in parallel):
+/// its yieldStress, both forms.
+template <class Model>
+class PointwiseStrengthModel : public StrengthModel {
+public:
+    void yieldStress(Index begin, Index end, const Real* epsP, const Real* epsDot, const Real* e, const Real* rho,
+                     const Real* p, Real* yield) const override {
+        const Model& model = static_cast<const Model&>(*this);
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
+        for (Index i = begin; i < end; ++i) yield[i] = model.flowStress(epsP[i], epsDot[i], e[i], rho[i], p[i]);
+    }
+    Real yieldStress(Real epsP, Real epsDot, Real e, Real rho, Real p) const override {
+        return static_cast<const Model&>(*this).flowStress(epsP, epsDot, e, rho, p);
+    }
 };
 
 }  // namespace era

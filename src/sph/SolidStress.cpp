@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/SolidStress.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "sph/TensilePart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -94,24 +94,25 @@ void SolidStress<D>::afterEquationOfState(ParticleStore<D>& store) const {
     for (std::size_t k = 0; k < store.sets().size(); ++k) {
         const auto& set = store.sets()[k];
         const Real epsilon = epsilon_[k];
-        strength_[k]->shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-#pragma omp parallel for schedule(static)
+        const StrengthModel& model = *strength_[k];
+        const bool varies = model.shearModulusVaries();
+        if (varies) model.shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
+        const Real g0 = model.shearModulus();
+        // one pass over the set: G, the failed particles' pressure, cs, R
+#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
         for (Index i = set.begin; i < set.end; ++i) {
+            const Real g = varies ? shear_[i] : g0;
+            shear_[i] = g;
             if (damage && damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
-            c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * shear_[i] / rho[i]);
+            c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g / rho[i]);
             if (!R) continue;
-            R[i].setZero();
-            if (epsilon == 0) continue;
-            const Tensor sigma = S[i] - p[i] * Tensor::Identity();
-            Eigen::SelfAdjointEigenSolver<Tensor> principal(sigma);
-            Tensor r = Tensor::Zero();
-            bool tension = false;
-            for (int a = 0; a < D; ++a)
-                if (principal.eigenvalues()[a] > 0) {
-                    r(a, a) = -epsilon * principal.eigenvalues()[a] / (rho[i] * rho[i]);
-                    tension = true;
-                }
-            if (tension) R[i] = principal.eigenvectors() * r * principal.eigenvectors().transpose();
+            if (epsilon == 0) {
+                R[i].setZero();
+                continue;
+            }
+            Tensor sigma = S[i];
+            sigma.diagonal().array() -= p[i];
+            R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
         }
     }
 }
@@ -123,23 +124,8 @@ void SolidStress<D>::referenceKernel(const ParticleStore<D>& store, const std::v
     const auto& h = store.scalar("h");
     const Index n = store.size();
     out.resize(n);
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) out[i] = kernel.W(std::pow(pairMass[i] / rho[i], 1.0 / D), h[i]);
-}
-
-template <int D>
-void SolidStress<D>::rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const {
-    const Real g = shear_[i];
-    const Tensor strainRate = 0.5 * (L + L.transpose());
-    const Tensor spin = 0.5 * (L - L.transpose());
-    // out-of-plane normal strain rates: D_33 = hoop (r-z) or 0 (plane strain); 1D: D_22 = D_33 = 0
-    const Real trace = strainRate.trace() + hoop;
-    const Tensor deviator = strainRate - (trace / 3) * Tensor::Identity();
-    Real ss = deviator.squaredNorm();
-    if constexpr (D == 2) ss += (hoop - trace / 3) * (hoop - trace / 3);
-    if constexpr (D == 1) ss += 2 * (trace / 3) * (trace / 3);
-    epsDot = std::sqrt(2.0 / 3.0 * ss);
-    dSdt = 2 * g * deviator + spin * S - S * spin;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (Index i = 0; i < n; ++i) out[i] = kernel.W(spacing(pairMass[i] / rho[i]), h[i]);
 }
 
 template <int D>
@@ -156,42 +142,49 @@ void SolidStress<D>::endStep(ParticleStore<D>& store) const {
     const Index n = store.size();
     yield_.resize(n);
     dEpsP_.resize(n);
-    shear_.resize(n);
+    shear_.resize(n);  // G of a model whose G varies (the constant otherwise)
     for (std::size_t k = 0; k < store.sets().size(); ++k) {
         const auto& set = store.sets()[k];
-        strength_[k]->yieldStress(set.begin, set.end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
-                                  yield_.data());
-        strength_[k]->shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-#pragma omp parallel for schedule(static)
+        const StrengthModel& model = *strength_[k];
+        model.yieldStress(set.begin, set.end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
+                          yield_.data());
+        const bool varies = model.shearModulusVaries();
+        if (varies) model.shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
+        const Real g0 = model.shearModulus();
+        const bool failing = damage && failureModel_[k]->active();
+        // one pass over the set: the return mapping and, unless the damage may still zero S, S_33
+#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
         for (Index i = set.begin; i < set.end; ++i) {
-            const Real g = shear_[i];
+            const Real g = varies ? shear_[i] : g0;
             dEpsP_[i] = 0;
             if (g == 0 || (damage && damage[i] >= 1)) {
                 S[i].setZero();
                 vm[i] = 0;
-                continue;
-            }
-            const Real trial = vonMises(S[i]);
-            if (trial > yield_[i]) {
-                S[i] *= yield_[i] / trial;
-                dEpsP_[i] = (trial - yield_[i]) / (3 * g);
-                epsP[i] += dEpsP_[i];
-                vm[i] = yield_[i];
             } else {
-                vm[i] = trial;
+                const Real trial = vonMises(S[i]);
+                if (trial > yield_[i]) {
+                    S[i] *= yield_[i] / trial;
+                    dEpsP_[i] = (trial - yield_[i]) / (3 * g);
+                    epsP[i] += dEpsP_[i];
+                    vm[i] = yield_[i];
+                } else {
+                    vm[i] = trial;
+                }
             }
+            if (outOfPlaneStress && !failing) outOfPlaneStress[i] = outOfPlane(S[i]);
         }
-        if (damage && failureModel_[k]->active()) {
+        if (failing) {
             failureModel_[k]->accumulate(set.begin, set.end, p.data(), vm.data(), dEpsP_.data(), epsDot.data(),
                                          e.data(), damage);
-            for (Index i = set.begin; i < set.end; ++i)
+#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
+            for (Index i = set.begin; i < set.end; ++i) {
                 if (damage[i] >= 1) {
                     S[i].setZero();
                     vm[i] = 0;
                 }
+                if (outOfPlaneStress) outOfPlaneStress[i] = outOfPlane(S[i]);
+            }
         }
-        if (outOfPlaneStress)
-            for (Index i = set.begin; i < set.end; ++i) outOfPlaneStress[i] = outOfPlane(S[i]);
     }
 }
 

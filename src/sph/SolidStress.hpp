@@ -40,6 +40,7 @@
 #include "particles/ParticleStore.hpp"
 #include "particles/EvolvedFields.hpp"
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -73,8 +74,20 @@ public:
 
     /// Stress rate and equivalent strain rate of particle i from its velocity gradient L (corrected
     /// or not), and the hoop strain rate `hoop` (r-z: v_r/r; 0 otherwise), with the shear modulus
-    /// of its state at the last afterEquationOfState.
-    void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const;
+    /// of its state at the last afterEquationOfState. Inline: the pair passes call it per particle.
+    void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const {
+        const Real g = shear_[i];
+        const Tensor strainRate = 0.5 * (L + L.transpose());
+        const Tensor spin = 0.5 * (L - L.transpose());
+        // out-of-plane normal strain rates: D_33 = hoop (r-z) or 0 (plane strain); 1D: D_22 = D_33 = 0
+        const Real trace = strainRate.trace() + hoop;
+        const Tensor deviator = strainRate - (trace / 3) * Tensor::Identity();
+        Real ss = deviator.squaredNorm();
+        if constexpr (D == 2) ss += (hoop - trace / 3) * (hoop - trace / 3);
+        if constexpr (D == 1) ss += 2 * (trace / 3) * (trace / 3);
+        epsDot = std::sqrt(2.0 / 3.0 * ss);
+        dSdt = 2 * g * deviator + spin * S - S * spin;
+    }
 
     /// The plastic return mapping and damage of the advanced state.
     void endStep(ParticleStore<D>& store) const;
@@ -85,6 +98,13 @@ public:
     static Real outOfPlane(const Tensor& S);
 
 private:
+    /// The particle spacing V^(1/D) of a volume (area, length) V: sqrt and cbrt, not std::pow.
+    static Real spacing(Real volume) {
+        if constexpr (D == 1) return volume;
+        else if constexpr (D == 2) return std::sqrt(volume);
+        else return std::cbrt(volume);
+    }
+
     const Dictionary& materials_;
     bool axisymmetric_;
     bool artificialStress_ = false;
