@@ -20,54 +20,49 @@ namespace era {
 template <int D>
 class LeapfrogIntegrator final : public Integrator<D> {
 public:
-    using Vector = typename Dim<D>::Vector;
-
     explicit LeapfrogIntegrator(const Dictionary&) {}
 
+    /// Two fused passes over the particles, each one parallel region: the half kick, drift and
+    /// prediction of every field before the evaluation, the second half kick after it.
     void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,
               const std::function<void(double)>& evaluate, bool& ratesCurrent) override {
         if (!ratesCurrent) evaluate(t);
         const Index n = store.size();
         const Real half = 0.5 * dt;
+        fields_.bind(store, evolved);
+        const auto& velocity = fields_.velocity();  // saved: v(n+1/2)
+        Real* const x = fields_.position();
 
-        auto& x = store.vector("x");
-        auto& v = store.vector("v");
-        auto& a = store.vector("dvdt");
-        vHalf_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            vHalf_[i] = v[i] + half * a[i];
-            x[i] += dt * vHalf_[i];
-            v[i] = vHalf_[i] + half * a[i];  // prediction for the evaluation
-        }
-
-        // Half kick of every evolved field (kept in fh) and its prediction for the evaluation.
-        auto kick = [&](auto& f, const auto& dfdt, auto& fh) {
-            fh.resize(n);
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                fh[i] = f[i] + half * dfdt[i];
-                f[i] = fh[i] + half * dfdt[i];
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            Real* const v = velocity.value;
+            Real* const vh = velocity.saved;
+            const Real* const a = velocity.rate;
+            for (Index k = begin * D; k < end * D; ++k) {
+                vh[k] = v[k] + half * a[k];
+                x[k] += dt * vh[k];
+                v[k] = vh[k] + half * a[k];  // prediction for the evaluation
             }
-        };
-        half_.apply(store, evolved, kick);
+            // half kick of every evolved field (kept in saved) and its prediction
+            for (const auto& f : fields_.others())
+                for (Index k = begin * f.width; k < end * f.width; ++k) {
+                    f.saved[k] = f.value[k] + half * f.rate[k];
+                    f.value[k] = f.saved[k] + half * f.rate[k];
+                }
+        });
 
         evaluate(t + dt);
 
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) v[i] = vHalf_[i] + half * a[i];
-        // Second half kick from the new rates.
-        auto finish = [&](auto& f, const auto& dfdt, auto& fh) {
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = fh[i] + half * dfdt[i];
-        };
-        half_.apply(store, evolved, finish);
+        fields_.bind(store, evolved);  // the evaluation may have moved the arrays
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            // second half kick from the new rates, v among them
+            for (const auto& f : fields_.fields())
+                for (Index k = begin * f.width; k < end * f.width; ++k) f.value[k] = f.saved[k] + half * f.rate[k];
+        });
         ratesCurrent = true;
     }
 
 private:
-    std::vector<Vector> vHalf_;
-    EvolvedCopies<D> half_;  ///< the evolved fields at the half step
+    EvolvedArrays<D> fields_;  ///< saved: the fields at the half step
 };
 
 ERA_REGISTER_DIMS(Integrator, LeapfrogIntegrator, "leapfrog")

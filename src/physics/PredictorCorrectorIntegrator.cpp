@@ -21,55 +21,53 @@ namespace era {
 template <int D>
 class PredictorCorrectorIntegrator final : public Integrator<D> {
 public:
-    using Vector = typename Dim<D>::Vector;
-
     explicit PredictorCorrectorIntegrator(const Dictionary&) {}
 
     bool leavesCurrentRates() const override { return false; }
 
+    /// Two fused passes over the particles, each one parallel region: keep the start and predict
+    /// the midpoint of every field, then correct every field from the midpoint's rates.
     void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,
               const std::function<void(double)>& evaluate, bool& ratesCurrent) override {
         if (!ratesCurrent) evaluate(t);
         const Index n = store.size();
         const Real half = 0.5 * dt;
-        auto& x = store.vector("x");
-        auto& v = store.vector("v");
-        const auto& a = store.vector("dvdt");
+        fields_.bind(store, evolved);
+        Real* const x = fields_.position();
+        Real* const x0 = fields_.positionSaved();
 
-        // Keep the start of the step, then predict the midpoint.
-        x0_ = x;
-        v0_ = v;
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            x[i] = x0_[i] + half * v0_[i];
-            v[i] = v0_[i] + half * a[i];
-        }
-        auto predict = [&](auto& f, const auto& dfdt, auto& f0) {
-            f0 = f;
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = f0[i] + half * dfdt[i];
-        };
-        start_.apply(store, evolved, predict);
+        // saved: the fields at the start of the step (v0 among them)
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            const Real* const v = fields_.velocity().value;
+            for (Index k = begin * D; k < end * D; ++k) {
+                x0[k] = x[k];
+                x[k] = x0[k] + half * v[k];
+            }
+            for (const auto& f : fields_.fields())  // v after x
+                for (Index k = begin * f.width; k < end * f.width; ++k) {
+                    f.saved[k] = f.value[k];
+                    f.value[k] = f.saved[k] + half * f.rate[k];
+                }
+        });
 
         evaluate(t + half);
 
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            v[i] = v0_[i] + dt * a[i];
-            x[i] = x0_[i] + half * (v0_[i] + v[i]);
-        }
-        auto correct = [&](auto& f, const auto& dfdt, auto& f0) {
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = f0[i] + dt * dfdt[i];
-        };
-        start_.apply(store, evolved, correct);
+        fields_.bind(store, evolved);  // the evaluation may have moved the arrays
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            const auto& v = fields_.velocity();
+            for (Index k = begin * D; k < end * D; ++k) {
+                v.value[k] = v.saved[k] + dt * v.rate[k];
+                x[k] = x0[k] + half * (v.saved[k] + v.value[k]);
+            }
+            for (const auto& f : fields_.others())
+                for (Index k = begin * f.width; k < end * f.width; ++k) f.value[k] = f.saved[k] + dt * f.rate[k];
+        });
         // The rates in the store are those of the midpoint, not of the new state.
         ratesCurrent = false;
     }
 
 private:
-    std::vector<Vector> x0_, v0_;
-    EvolvedCopies<D> start_;  ///< the evolved fields at the start of the step
+    EvolvedArrays<D> fields_;  ///< saved: the fields at the start of the step
 };
 
 ERA_REGISTER_DIMS(Integrator, PredictorCorrectorIntegrator, "predictorCorrector")

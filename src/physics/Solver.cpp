@@ -224,20 +224,7 @@ Solver<D>::Solver(SolverCase& sphCase, std::ostream& log)
 
 template <int D>
 void Solver<D>::evaluate(double t) {
-    auto& a = store_.vector("dvdt");
-    std::fill(a.begin(), a.end(), Dim<D>::Vector::Zero());
-    for (const auto& p : evolved_.scalars) {
-        auto& r = store_.scalar(p.rate);
-        std::fill(r.begin(), r.end(), 0.0);
-    }
-    for (const auto& p : evolved_.vectors) {
-        auto& r = store_.vector(p.rate);
-        std::fill(r.begin(), r.end(), Dim<D>::Vector::Zero());
-    }
-    for (const auto& p : evolved_.tensors) {
-        auto& r = store_.tensor(p.rate);
-        std::fill(r.begin(), r.end(), Dim<D>::Tensor::Zero());
-    }
+    zeroRates(store_, evolved_);
     for (const auto& [stage, members] : stagePackages_) {
         const auto start = std::chrono::steady_clock::now();
         for (Package<D>* p : members) p->run(stage, store_, t);
