@@ -10,6 +10,7 @@
 /// Usage (reference-data.md 2.1, OFHC copper)
 ///   copper { ... failure johnsonCook; johnsonCookDamage { D1 0.54; D2 4.89; D3 -3.03; D4 0.014; D5 1.12; } }
 
+#include "core/ThreadShare.hpp"
 #include "materials/FailureModel.hpp"
 
 #include <algorithm>
@@ -39,17 +40,16 @@ public:
     std::string type() const override { return "johnsonCook"; }
     void accumulate(Index begin, Index end, const Real* p, const Real* sigmaEq, const Real* dEpsP, const Real* epsDot,
                     const Real* e, Real* damage) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) {
+        forEachParticle(begin, end, [&](Index i) {
             if (p[i] < -spall_) damage[i] = 1;
-            if (damage[i] >= 1 || dEpsP[i] <= 0) continue;
+            if (damage[i] >= 1 || dEpsP[i] <= 0) return;
             const Real triaxiality = sigmaEq[i] > 0 ? -p[i] / sigmaEq[i] : 0;
             const Real rate = std::max<Real>(epsDot[i] / epsDot0_, 1);
             const Real tStar = energyToMelt_ > 0 ? std::clamp<Real>(e[i] / energyToMelt_, 0, 1) : 0;
             const Real strain = (coefficient_[0] + coefficient_[1] * std::exp(coefficient_[2] * triaxiality)) *
                                 (1 + coefficient_[3] * std::log(rate)) * (1 + coefficient_[4] * tStar);
             damage[i] = strain > 0 ? std::min<Real>(1, damage[i] + dEpsP[i] / strain) : 1;
-        }
+        });
     }
 
 private:

@@ -7,6 +7,7 @@
 /// Usage
 ///   steel { ... failure pressureCutoff; spallPressure 1.5 [GPa]; }
 
+#include "core/ThreadShare.hpp"
 #include "materials/FailureModel.hpp"
 
 #include <cmath>
@@ -24,9 +25,9 @@ public:
     std::string type() const override { return "pressureCutoff"; }
     void accumulate(Index begin, Index end, const Real* p, const Real*, const Real*, const Real*, const Real*,
                     Real* damage) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i)
+        forEachParticle(begin, end, [&](Index i) {
             if (p[i] < -spall_) damage[i] = 1;
+        });
     }
 
 private:

@@ -21,8 +21,9 @@
 ///       heatCapacity    383 [J/kg/K];
 ///   }
 
-#include "materials/StrengthModel.hpp"
+#include "core/ThreadShare.hpp"
 #include "materials/MaterialParameters.hpp"
+#include "materials/StrengthModel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -53,8 +54,7 @@ public:
     Real shearModulus() const override { return g0_; }
     bool shearModulusVaries() const override { return true; }
     void shearModulus(Index begin, Index end, const Real* rho, const Real* p, const Real* e, Real* g) const override {
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) g[i] = g0_ * softening(rho[i], p[i], e[i]);
+        forEachParticle(begin, end, [&](Index i) { g[i] = g0_ * softening(rho[i], p[i], e[i]); });
     }
     /// Y at one point (PointwiseStrengthModel's loop).
     Real flowStress(Real epsP, Real, Real e, Real rho, Real p) const {

@@ -12,8 +12,7 @@ std::unique_ptr<StrengthModel> StrengthModel::New(const Dictionary& material) {
 
 void StrengthModel::shearModulus(Index begin, Index end, const Real*, const Real*, const Real*, Real* g) const {
     const Real g0 = shearModulus();
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-    for (Index i = begin; i < end; ++i) g[i] = g0;
+    forEachParticle(begin, end, [&](Index i) { g[i] = g0; });
 }
 
 Real StrengthModel::readShearModulus(const Dictionary& material) {

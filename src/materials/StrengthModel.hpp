@@ -27,6 +27,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
+#include "core/ThreadShare.hpp"
 #include "core/Types.hpp"
 
 #include <memory>
@@ -72,7 +73,7 @@ protected:
 };
 
 /// The set loop of a strength model given by one point function,
-/// Model::flowStress(epsP, epsDot, e, rho, p) (inlined into the loop, which runs in parallel):
+/// Model::flowStress(epsP, epsDot, e, rho, p) (inlined into the loop, forEachParticle):
 /// its yieldStress, both forms.
 template <class Model>
 class PointwiseStrengthModel : public StrengthModel {
@@ -80,8 +81,7 @@ public:
     void yieldStress(Index begin, Index end, const Real* epsP, const Real* epsDot, const Real* e, const Real* rho,
                      const Real* p, Real* yield) const override {
         const Model& model = static_cast<const Model&>(*this);
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-        for (Index i = begin; i < end; ++i) yield[i] = model.flowStress(epsP[i], epsDot[i], e[i], rho[i], p[i]);
+        forEachParticle(begin, end, [&](Index i) { yield[i] = model.flowStress(epsP[i], epsDot[i], e[i], rho[i], p[i]); });
     }
     Real yieldStress(Real epsP, Real epsDot, Real e, Real rho, Real p) const override {
         return static_cast<const Model&>(*this).flowStress(epsP, epsDot, e, rho, p);

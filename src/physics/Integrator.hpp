@@ -10,8 +10,7 @@
 #include "core/Registry.hpp"
 #include "particles/ParticleStore.hpp"
 #include "particles/EvolvedFields.hpp"
-
-#include <omp.h>
+#include "core/ThreadShare.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -39,8 +38,8 @@ public:
     };
 
     /// The store's x, v, dvdt and the pairs of `evolved` (again every step: the store may have
-    /// grown or re-sorted), with saved copies of n particles.
-    void bind(ParticleStore<D>& store, const EvolvedFields& evolved) {
+    /// grown or re-sorted), with saved copies of n particles (of x too with `savePosition`).
+    void bind(ParticleStore<D>& store, const EvolvedFields& evolved, bool savePosition = false) {
         const Index n = store.size();
         fields_.clear();
         std::size_t k = 0;
@@ -55,26 +54,25 @@ public:
         for (const auto& p : evolved.scalars) add(store.scalar(p.field), store.scalar(p.rate), 1);
         for (const auto& p : evolved.vectors) add(store.vector(p.field), store.vector(p.rate), D);
         for (const auto& p : evolved.tensors) add(store.tensor(p.field), store.tensor(p.rate), D * D);
-        if (positionSaved_.size() != static_cast<std::size_t>(n * D)) positionSaved_.resize(n * D);
+        if (savePosition) positionSaved_.resize(n * D);
     }
 
     /// Every evolved field, v first.
     const std::vector<Field>& fields() const { return fields_; }
     const Field& velocity() const { return fields_.front(); }
     Real* position() const { return position_; }
-    Real* positionSaved() { return positionSaved_.data(); }
+    Real* positionSaved() { return positionSaved_.data(); }  ///< bound with savePosition
     /// The evolved fields other than x and v.
     std::span<const Field> others() const { return std::span<const Field>(fields_).subspan(1); }
 
     /// f(begin, end) on each thread for its block [begin, end) of the n particles, in one parallel
-    /// region (serial below 4096 particles).
+    /// region (ThreadShare).
     template <class F>
     static void forEachBlock(Index n, F&& f) {
-#pragma omp parallel if (n > 4096)
-        {
-            const Index threads = omp_get_num_threads(), t = omp_get_thread_num();
-            f(n * t / threads, n * (t + 1) / threads);
-        }
+        forEachThread(n, [&] {
+            const auto [begin, end] = threadShare(0, n);
+            f(begin, end);
+        });
     }
 
 private:

@@ -17,6 +17,38 @@
 
 namespace era {
 
+namespace {
+
+// The loops over flat ranges [begin, end) of Reals, on restrict pointers (no aliasing: vectorised)
+// and by-value constants.
+
+/// vh = v + dt/2 a, x += dt vh, v = vh + dt/2 a (the prediction for the evaluation).
+void kickDrift(Real* __restrict x, Real* __restrict v, Real* __restrict vh, const Real* __restrict a, Index begin,
+               Index end, Real dt, Real half) {
+    for (Index k = begin; k < end; ++k) {
+        vh[k] = v[k] + half * a[k];
+        x[k] += dt * vh[k];
+        v[k] = vh[k] + half * a[k];
+    }
+}
+
+/// fh = f + dt/2 df/dt and the prediction f = fh + dt/2 df/dt.
+void halfKick(Real* __restrict f, Real* __restrict fh, const Real* __restrict rate, Index begin, Index end,
+              Real half) {
+    for (Index k = begin; k < end; ++k) {
+        fh[k] = f[k] + half * rate[k];
+        f[k] = fh[k] + half * rate[k];
+    }
+}
+
+/// f = fh + dt/2 df/dt from the new rates.
+void secondKick(Real* __restrict f, const Real* __restrict fh, const Real* __restrict rate, Index begin, Index end,
+                Real half) {
+    for (Index k = begin; k < end; ++k) f[k] = fh[k] + half * rate[k];
+}
+
+}  // namespace
+
 template <int D>
 class LeapfrogIntegrator final : public Integrator<D> {
 public:
@@ -30,33 +62,20 @@ public:
         const Index n = store.size();
         const Real half = 0.5 * dt;
         fields_.bind(store, evolved);
-        const auto& velocity = fields_.velocity();  // saved: v(n+1/2)
-        Real* const x = fields_.position();
 
         EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
-            Real* const v = velocity.value;
-            Real* const vh = velocity.saved;
-            const Real* const a = velocity.rate;
-            for (Index k = begin * D; k < end * D; ++k) {
-                vh[k] = v[k] + half * a[k];
-                x[k] += dt * vh[k];
-                v[k] = vh[k] + half * a[k];  // prediction for the evaluation
-            }
-            // half kick of every evolved field (kept in saved) and its prediction
-            for (const auto& f : fields_.others())
-                for (Index k = begin * f.width; k < end * f.width; ++k) {
-                    f.saved[k] = f.value[k] + half * f.rate[k];
-                    f.value[k] = f.saved[k] + half * f.rate[k];
-                }
+            const auto& v = fields_.velocity();  // saved: v(n+1/2)
+            kickDrift(fields_.position(), v.value, v.saved, v.rate, begin * D, end * D, dt, half);
+            for (const auto& f : fields_.others())  // saved: f(n+1/2)
+                halfKick(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
         });
 
         evaluate(t + dt);
 
         fields_.bind(store, evolved);  // the evaluation may have moved the arrays
         EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
-            // second half kick from the new rates, v among them
-            for (const auto& f : fields_.fields())
-                for (Index k = begin * f.width; k < end * f.width; ++k) f.value[k] = f.saved[k] + half * f.rate[k];
+            for (const auto& f : fields_.fields())  // v among them
+                secondKick(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
         });
         ratesCurrent = true;
     }

@@ -18,6 +18,46 @@
 
 namespace era {
 
+namespace {
+
+// The loops over flat ranges [begin, end) of Reals, on restrict pointers (no aliasing: vectorised)
+// and by-value constants.
+
+/// x0 = x, x = x0 + dt/2 v (v still v(n)).
+void predictPosition(Real* __restrict x, Real* __restrict x0, const Real* __restrict v, Index begin, Index end,
+                     Real half) {
+    for (Index k = begin; k < end; ++k) {
+        x0[k] = x[k];
+        x[k] = x0[k] + half * v[k];
+    }
+}
+
+/// f0 = f, f = f0 + dt/2 df/dt.
+void predict(Real* __restrict f, Real* __restrict f0, const Real* __restrict rate, Index begin, Index end,
+             Real half) {
+    for (Index k = begin; k < end; ++k) {
+        f0[k] = f[k];
+        f[k] = f0[k] + half * rate[k];
+    }
+}
+
+/// v = v0 + dt a*, x = x0 + dt/2 (v0 + v).
+void correctMotion(Real* __restrict x, const Real* __restrict x0, Real* __restrict v, const Real* __restrict v0,
+                   const Real* __restrict a, Index begin, Index end, Real dt, Real half) {
+    for (Index k = begin; k < end; ++k) {
+        v[k] = v0[k] + dt * a[k];
+        x[k] = x0[k] + half * (v0[k] + v[k]);
+    }
+}
+
+/// f = f0 + dt (df/dt)*.
+void correct(Real* __restrict f, const Real* __restrict f0, const Real* __restrict rate, Index begin, Index end,
+             Real dt) {
+    for (Index k = begin; k < end; ++k) f[k] = f0[k] + dt * rate[k];
+}
+
+}  // namespace
+
 template <int D>
 class PredictorCorrectorIntegrator final : public Integrator<D> {
 public:
@@ -32,35 +72,24 @@ public:
         if (!ratesCurrent) evaluate(t);
         const Index n = store.size();
         const Real half = 0.5 * dt;
-        fields_.bind(store, evolved);
-        Real* const x = fields_.position();
-        Real* const x0 = fields_.positionSaved();
+        fields_.bind(store, evolved, true);
 
         // saved: the fields at the start of the step (v0 among them)
         EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
-            const Real* const v = fields_.velocity().value;
-            for (Index k = begin * D; k < end * D; ++k) {
-                x0[k] = x[k];
-                x[k] = x0[k] + half * v[k];
-            }
+            predictPosition(fields_.position(), fields_.positionSaved(), fields_.velocity().value, begin * D,
+                            end * D, half);
             for (const auto& f : fields_.fields())  // v after x
-                for (Index k = begin * f.width; k < end * f.width; ++k) {
-                    f.saved[k] = f.value[k];
-                    f.value[k] = f.saved[k] + half * f.rate[k];
-                }
+                predict(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
         });
 
         evaluate(t + half);
 
-        fields_.bind(store, evolved);  // the evaluation may have moved the arrays
+        fields_.bind(store, evolved, true);  // the evaluation may have moved the arrays
         EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
             const auto& v = fields_.velocity();
-            for (Index k = begin * D; k < end * D; ++k) {
-                v.value[k] = v.saved[k] + dt * v.rate[k];
-                x[k] = x0[k] + half * (v.saved[k] + v.value[k]);
-            }
-            for (const auto& f : fields_.others())
-                for (Index k = begin * f.width; k < end * f.width; ++k) f.value[k] = f.saved[k] + dt * f.rate[k];
+            correctMotion(fields_.position(), fields_.positionSaved(), v.value, v.saved, v.rate, begin * D, end * D,
+                          dt, half);
+            for (const auto& f : fields_.others()) correct(f.value, f.saved, f.rate, begin * f.width, end * f.width, dt);
         });
         // The rates in the store are those of the midpoint, not of the new state.
         ratesCurrent = false;

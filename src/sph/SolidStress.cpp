@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/SolidStress.hpp"
 
+#include "core/ThreadShare.hpp"
 #include "sph/TensilePart.hpp"
 
 #include <algorithm>
@@ -91,30 +92,32 @@ void SolidStress<D>::afterEquationOfState(ParticleStore<D>& store) const {
     Tensor* R = artificialStress_ ? store.tensor("artificialStress").data() : nullptr;
     const auto& e = store.scalar("e");
     shear_.resize(store.size());
-    for (std::size_t k = 0; k < store.sets().size(); ++k) {
-        const auto& set = store.sets()[k];
-        const Real epsilon = epsilon_[k];
-        const StrengthModel& model = *strength_[k];
-        const bool varies = model.shearModulusVaries();
-        if (varies) model.shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-        const Real g0 = model.shearModulus();
-        // one pass over the set: G, the failed particles' pressure, cs, R
-#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
-        for (Index i = set.begin; i < set.end; ++i) {
-            const Real g = varies ? shear_[i] : g0;
-            shear_[i] = g;
-            if (damage && damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
-            c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g / rho[i]);
-            if (!R) continue;
-            if (epsilon == 0) {
-                R[i].setZero();
-                continue;
+    // one parallel region, one pass over each thread's share of each set: G (the model's loop on
+    // the share where G varies), the failed particles' pressure, cs, R
+    forEachThread(store.size(), [&] {
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const auto [begin, end] = threadShare(store.sets()[k].begin, store.sets()[k].end);
+            const Real epsilon = epsilon_[k];
+            const StrengthModel& model = *strength_[k];
+            const bool varies = model.shearModulusVaries();
+            if (varies) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+            const Real g0 = model.shearModulus();
+            for (Index i = begin; i < end; ++i) {
+                const Real g = varies ? shear_[i] : g0;
+                shear_[i] = g;
+                if (damage && damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
+                c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g / rho[i]);
+                if (!R) continue;
+                if (epsilon == 0) {
+                    R[i].setZero();
+                    continue;
+                }
+                Tensor sigma = S[i];
+                sigma.diagonal().array() -= p[i];
+                R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
             }
-            Tensor sigma = S[i];
-            sigma.diagonal().array() -= p[i];
-            R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
         }
-    }
+    });
 }
 
 template <int D>
@@ -143,49 +146,53 @@ void SolidStress<D>::endStep(ParticleStore<D>& store) const {
     yield_.resize(n);
     dEpsP_.resize(n);
     shear_.resize(n);  // G of a model whose G varies (the constant otherwise)
-    for (std::size_t k = 0; k < store.sets().size(); ++k) {
-        const auto& set = store.sets()[k];
-        const StrengthModel& model = *strength_[k];
-        model.yieldStress(set.begin, set.end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
-                          yield_.data());
-        const bool varies = model.shearModulusVaries();
-        if (varies) model.shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-        const Real g0 = model.shearModulus();
-        const bool failing = damage && failureModel_[k]->active();
-        // one pass over the set: the return mapping and, unless the damage may still zero S, S_33
-#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
-        for (Index i = set.begin; i < set.end; ++i) {
-            const Real g = varies ? shear_[i] : g0;
-            dEpsP_[i] = 0;
-            if (g == 0 || (damage && damage[i] >= 1)) {
-                S[i].setZero();
-                vm[i] = 0;
-            } else {
-                const Real trial = vonMises(S[i]);
-                if (trial > yield_[i]) {
-                    S[i] *= yield_[i] / trial;
-                    dEpsP_[i] = (trial - yield_[i]) / (3 * g);
-                    epsP[i] += dEpsP_[i];
-                    vm[i] = yield_[i];
-                } else {
-                    vm[i] = trial;
+    // one parallel region; each thread takes its share of each set in blocks that stay in cache:
+    // the model's sigma_y (and G) of the block, the return mapping, the damage, S_33
+    forEachThread(n, [&] {
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const StrengthModel& model = *strength_[k];
+            const FailureModel& failure = *failureModel_[k];
+            const bool varies = model.shearModulusVaries();
+            const bool failing = damage && failure.active();
+            const Real g0 = model.shearModulus();
+            const auto [first, last] = threadShare(store.sets()[k].begin, store.sets()[k].end);
+            for (Index begin = first; begin < last; begin += cacheBlock) {
+                const Index end = std::min(last, begin + cacheBlock);
+                model.yieldStress(begin, end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
+                                  yield_.data());
+                if (varies) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+                for (Index i = begin; i < end; ++i) {
+                    const Real g = varies ? shear_[i] : g0;
+                    dEpsP_[i] = 0;
+                    if (g == 0 || (damage && damage[i] >= 1)) {
+                        S[i].setZero();
+                        vm[i] = 0;
+                        continue;
+                    }
+                    const Real trial = vonMises(S[i]);
+                    if (trial > yield_[i]) {
+                        S[i] *= yield_[i] / trial;
+                        dEpsP_[i] = (trial - yield_[i]) / (3 * g);
+                        epsP[i] += dEpsP_[i];
+                        vm[i] = yield_[i];
+                    } else {
+                        vm[i] = trial;
+                    }
                 }
-            }
-            if (outOfPlaneStress && !failing) outOfPlaneStress[i] = outOfPlane(S[i]);
-        }
-        if (failing) {
-            failureModel_[k]->accumulate(set.begin, set.end, p.data(), vm.data(), dEpsP_.data(), epsDot.data(),
-                                         e.data(), damage);
-#pragma omp parallel for schedule(static) if (set.end - set.begin > 4096)
-            for (Index i = set.begin; i < set.end; ++i) {
-                if (damage[i] >= 1) {
-                    S[i].setZero();
-                    vm[i] = 0;
+                if (failing) {
+                    failure.accumulate(begin, end, p.data(), vm.data(), dEpsP_.data(), epsDot.data(), e.data(),
+                                       damage);
+                    for (Index i = begin; i < end; ++i)
+                        if (damage[i] >= 1) {
+                            S[i].setZero();
+                            vm[i] = 0;
+                        }
                 }
-                if (outOfPlaneStress) outOfPlaneStress[i] = outOfPlane(S[i]);
+                if (outOfPlaneStress)
+                    for (Index i = begin; i < end; ++i) outOfPlaneStress[i] = outOfPlane(S[i]);
             }
         }
-    }
+    });
 }
 
 template class SolidStress<1>;

@@ -75,7 +75,8 @@ public:
     /// Stress rate and equivalent strain rate of particle i from its velocity gradient L (corrected
     /// or not), and the hoop strain rate `hoop` (r-z: v_r/r; 0 otherwise), with the shear modulus
     /// of its state at the last afterEquationOfState. Inline: the pair passes call it per particle.
-    void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const {
+    [[gnu::always_inline]] void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt,
+                                      Real& epsDot) const {
         const Real g = shear_[i];
         const Tensor strainRate = 0.5 * (L + L.transpose());
         const Tensor spin = 0.5 * (L - L.transpose());
@@ -104,6 +105,10 @@ private:
         else if constexpr (D == 2) return std::sqrt(volume);
         else return std::cbrt(volume);
     }
+
+    /// Particles of endStep's blocks: the block's sigma_y, G and plastic strain increments stay in
+    /// the first-level cache between the model's loop and the return mapping.
+    static constexpr Index cacheBlock = 256;
 
     const Dictionary& materials_;
     bool axisymmetric_;
