@@ -9,6 +9,32 @@
 
 namespace era {
 
+namespace {
+
+/// cs = sqrt(c^2 + 4/3 G/rho), the longitudinal wave speed (a loop the compiler vectorises).
+void longitudinalSpeed(Real* __restrict c, const Real* __restrict rho, const Real* __restrict g, Index begin,
+                       Index end) {
+    for (Index i = begin; i < end; ++i) c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g[i] / rho[i]);
+}
+
+/// R = -epsilon T(sigma) / rho^2, sigma = S - p I (TensilePart).
+template <class Tensor>
+void setArtificialStress(Tensor* __restrict R, const Tensor* __restrict S, const Real* __restrict p,
+                      const Real* __restrict rho, Real epsilon, Index begin, Index end) {
+    constexpr int D = Tensor::RowsAtCompileTime;
+    if (epsilon == 0) {
+        std::fill(R + begin, R + end, Tensor::Zero());
+        return;
+    }
+    for (Index i = begin; i < end; ++i) {
+        Tensor sigma = S[i];
+        sigma.diagonal().array() -= p[i];
+        R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
+    }
+}
+
+}  // namespace
+
 template <int D>
 bool SolidStress<D>::declared(const Dictionary& materials) {
     for (const auto& key : materials.dictKeys()) {
@@ -92,30 +118,19 @@ void SolidStress<D>::afterEquationOfState(ParticleStore<D>& store) const {
     Tensor* R = artificialStress_ ? store.tensor("artificialStress").data() : nullptr;
     const auto& e = store.scalar("e");
     shear_.resize(store.size());
-    // one parallel region, one pass over each thread's share of each set: G (the model's loop on
-    // the share where G varies), the failed particles' pressure, cs, R
+    // one parallel region; each thread takes its share of each set: G (the model's loop on the
+    // share where G varies), the failed particles' pressure, cs, R
     forEachThread(store.size(), [&] {
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto [begin, end] = threadShare(store.sets()[k].begin, store.sets()[k].end);
-            const Real epsilon = epsilon_[k];
             const StrengthModel& model = *strength_[k];
-            const bool varies = model.shearModulusVaries();
-            if (varies) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
-            const Real g0 = model.shearModulus();
-            for (Index i = begin; i < end; ++i) {
-                const Real g = varies ? shear_[i] : g0;
-                shear_[i] = g;
-                if (damage && damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
-                c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g / rho[i]);
-                if (!R) continue;
-                if (epsilon == 0) {
-                    R[i].setZero();
-                    continue;
-                }
-                Tensor sigma = S[i];
-                sigma.diagonal().array() -= p[i];
-                R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
-            }
+            if (model.shearModulusVaries()) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+            else std::fill(shear_.begin() + begin, shear_.begin() + end, model.shearModulus());
+            if (damage)
+                for (Index i = begin; i < end; ++i)
+                    if (damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
+            longitudinalSpeed(c.data(), rho.data(), shear_.data(), begin, end);
+            if (R) setArtificialStress(R, S.data(), p.data(), rho.data(), epsilon_[k], begin, end);
         }
     });
 }

@@ -31,7 +31,11 @@ typename Dim<D>::Tensor tensilePart(const typename Dim<D>::Tensor& sigma) {
     } else if constexpr (D == 2) {
         const Real mean = 0.5 * (sigma(0, 0) + sigma(1, 1));
         const Real half = 0.5 * (sigma(0, 0) - sigma(1, 1));
-        const Real radius = std::sqrt(half * half + sigma(1, 0) * sigma(1, 0));
+        const Real radius2 = half * half + sigma(1, 0) * sigma(1, 0);
+        // the signs of mean +- radius without the root: both of the sign of the mean when radius < |mean|
+        if (radius2 < mean * mean) return mean > 0 ? sigma : Tensor::Zero();
+        if (mean <= 0 && radius2 == mean * mean) return Tensor::Zero();
+        const Real radius = std::sqrt(radius2);
         const Real large = mean + radius, small = mean - radius;
         if (small > 0) return sigma;
         if (!(large > 0)) return Tensor::Zero();
