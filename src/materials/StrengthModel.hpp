@@ -81,7 +81,8 @@ public:
     void yieldStress(Index begin, Index end, const Real* epsP, const Real* epsDot, const Real* e, const Real* rho,
                      const Real* p, Real* yield) const override {
         const Model& model = static_cast<const Model&>(*this);
-        forEachParticle(begin, end, [&](Index i) { yield[i] = model.flowStress(epsP[i], epsDot[i], e[i], rho[i], p[i]); });
+        forEachParticle(begin, end,
+                        [&](Index i) { yield[i] = model.flowStress(epsP[i], epsDot[i], e[i], rho[i], p[i]); });
     }
     Real yieldStress(Real epsP, Real epsDot, Real e, Real rho, Real p) const override {
         return static_cast<const Model&>(*this).flowStress(epsP, epsDot, e, rho, p);

@@ -89,7 +89,8 @@ public:
             const auto& v = fields_.velocity();
             correctMotion(fields_.position(), fields_.positionSaved(), v.value, v.saved, v.rate, begin * D, end * D,
                           dt, half);
-            for (const auto& f : fields_.others()) correct(f.value, f.saved, f.rate, begin * f.width, end * f.width, dt);
+            for (const auto& f : fields_.others())
+                correct(f.value, f.saved, f.rate, begin * f.width, end * f.width, dt);
         });
         // The rates in the store are those of the midpoint, not of the new state.
         ratesCurrent = false;

@@ -124,7 +124,8 @@ void SolidStress<D>::afterEquationOfState(ParticleStore<D>& store) const {
         for (std::size_t k = 0; k < store.sets().size(); ++k) {
             const auto [begin, end] = threadShare(store.sets()[k].begin, store.sets()[k].end);
             const StrengthModel& model = *strength_[k];
-            if (model.shearModulusVaries()) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+            if (model.shearModulusVaries())
+                model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
             else std::fill(shear_.begin() + begin, shear_.begin() + end, model.shearModulus());
             if (damage)
                 for (Index i = begin; i < end; ++i)

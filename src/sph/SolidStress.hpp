@@ -22,8 +22,9 @@
 ///   Time step: the sound speed cs becomes the longitudinal wave speed sqrt(c^2 + 4/3 G/rho).
 ///   Artificial stress (Monaghan 2000, J. Comput. Phys. 159:290; Gray, Monaghan & Swift 2001):
 ///   in the principal frame of sigma, R_a = -epsilon sigma_a / rho^2 where sigma_a > 0 (tension),
-///   0 otherwise; the pair force gains f_ij^n (R_i + R_j), f_ij = W_ij / W(dp), dp the particle
-///   spacing (m/rho)^(1/D).
+///   0 otherwise (R = -epsilon T(sigma) / rho^2, T the closed-form tensile part of TensilePart);
+///   the pair force gains f_ij^n (R_i + R_j), f_ij = W_ij / W(dp), dp the particle spacing
+///   (m/rho)^(1/D).
 ///
 /// Usage (constant/materialProperties)
 ///   rubber

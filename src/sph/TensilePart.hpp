@@ -79,8 +79,10 @@ inline Dim<3>::Tensor tensilePart3(const Dim<3>::Tensor& sigma) {
     if (!(n[k] > 0)) return sigma.trace() > 0 ? sigma : Tensor::Zero();  // not reached for a finite tensor
     const Vector u = c[k] / std::sqrt(n[k]);
     // an orthonormal basis (v, w) of the plane normal to u
-    const Vector axis = std::abs(u[0]) < std::abs(u[1]) ? (std::abs(u[0]) < std::abs(u[2]) ? Vector::UnitX() : Vector::UnitZ())
-                                                        : (std::abs(u[1]) < std::abs(u[2]) ? Vector::UnitY() : Vector::UnitZ());
+    // the axis most nearly normal to u
+    const Vector m = u.cwiseAbs();
+    const Vector axis = m[0] < m[1] ? (m[0] < m[2] ? Vector::UnitX() : Vector::UnitZ())
+                                    : (m[1] < m[2] ? Vector::UnitY() : Vector::UnitZ());
     const Vector v = u.cross(axis).normalized();
     const Vector w = u.cross(v);
     const Vector sv = sigma * v, sw = sigma * w;
