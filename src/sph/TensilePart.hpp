@@ -17,6 +17,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace era {
@@ -53,11 +54,21 @@ typename Dim<D>::Tensor tensilePart(const typename Dim<D>::Tensor& sigma) {
 /// sigma - sigma_u I, Kopp 2008, Int. J. Mod. Phys. C 19:523), its value by the Rayleigh quotient
 /// u.sigma.u, and the other two as in 2D in the plane normal to u. The closed-form values alone
 /// lose half the digits of two that nearly coincide (the cubic's double root); u, well separated,
-/// does not, and neither does the 2D closed form. Where the closed-form values decide the signs
-/// with a margin (all positive: sigma; none: 0) they are taken as they are.
+/// does not, and neither does the 2D closed form. Where Gershgorin's discs, or the closed-form
+/// values with a margin, decide the signs (all positive: sigma; none: 0), nothing more is formed.
 inline Dim<3>::Tensor tensilePart3(const Dim<3>::Tensor& sigma) {
     using Tensor = Dim<3>::Tensor;
     using Vector = Dim<3>::Vector;
+    // Gershgorin's discs (every principal value is within sum_(j != i) |sigma_ij| of a sigma_ii):
+    // a compressed (or wholly tensile) particle is decided without the roots
+    Real upper = -great, lower = great;
+    for (int i = 0; i < 3; ++i) {
+        const Real radius = std::abs(sigma(i, (i + 1) % 3)) + std::abs(sigma(i, (i + 2) % 3));
+        upper = std::max(upper, sigma(i, i) + radius);
+        lower = std::min(lower, sigma(i, i) - radius);
+    }
+    if (upper <= 0) return Tensor::Zero();
+    if (lower > 0) return sigma;
     const Real mean = sigma.trace() / 3;
     Tensor shifted = sigma;
     shifted.diagonal().array() -= mean;
