@@ -17,57 +17,71 @@
 
 namespace era {
 
+namespace {
+
+// The loops over flat ranges [begin, end) of Reals, on restrict pointers (no aliasing: vectorised)
+// and by-value constants.
+
+/// vh = v + dt/2 a, x += dt vh, v = vh + dt/2 a (the prediction for the evaluation).
+void kickDrift(Real* __restrict x, Real* __restrict v, Real* __restrict vh, const Real* __restrict a, Index begin,
+               Index end, Real dt, Real half) {
+    for (Index k = begin; k < end; ++k) {
+        vh[k] = v[k] + half * a[k];
+        x[k] += dt * vh[k];
+        v[k] = vh[k] + half * a[k];
+    }
+}
+
+/// fh = f + dt/2 df/dt and the prediction f = fh + dt/2 df/dt.
+void halfKick(Real* __restrict f, Real* __restrict fh, const Real* __restrict rate, Index begin, Index end,
+              Real half) {
+    for (Index k = begin; k < end; ++k) {
+        fh[k] = f[k] + half * rate[k];
+        f[k] = fh[k] + half * rate[k];
+    }
+}
+
+/// f = fh + dt/2 df/dt from the new rates.
+void secondKick(Real* __restrict f, const Real* __restrict fh, const Real* __restrict rate, Index begin, Index end,
+                Real half) {
+    for (Index k = begin; k < end; ++k) f[k] = fh[k] + half * rate[k];
+}
+
+}  // namespace
+
 template <int D>
 class LeapfrogIntegrator final : public Integrator<D> {
 public:
-    using Vector = typename Dim<D>::Vector;
-
     explicit LeapfrogIntegrator(const Dictionary&) {}
 
+    /// Two fused passes over the particles, each one parallel region: the half kick, drift and
+    /// prediction of every field before the evaluation, the second half kick after it.
     void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,
               const std::function<void(double)>& evaluate, bool& ratesCurrent) override {
         if (!ratesCurrent) evaluate(t);
         const Index n = store.size();
         const Real half = 0.5 * dt;
+        fields_.bind(store, evolved);
 
-        auto& x = store.vector("x");
-        auto& v = store.vector("v");
-        auto& a = store.vector("dvdt");
-        vHalf_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            vHalf_[i] = v[i] + half * a[i];
-            x[i] += dt * vHalf_[i];
-            v[i] = vHalf_[i] + half * a[i];  // prediction for the evaluation
-        }
-
-        // Half kick of every evolved field (kept in fh) and its prediction for the evaluation.
-        auto kick = [&](auto& f, const auto& dfdt, auto& fh) {
-            fh.resize(n);
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) {
-                fh[i] = f[i] + half * dfdt[i];
-                f[i] = fh[i] + half * dfdt[i];
-            }
-        };
-        half_.apply(store, evolved, kick);
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            const auto& v = fields_.velocity();  // saved: v(n+1/2)
+            kickDrift(fields_.position(), v.value, v.saved, v.rate, begin * D, end * D, dt, half);
+            for (const auto& f : fields_.others())  // saved: f(n+1/2)
+                halfKick(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
+        });
 
         evaluate(t + dt);
 
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) v[i] = vHalf_[i] + half * a[i];
-        // Second half kick from the new rates.
-        auto finish = [&](auto& f, const auto& dfdt, auto& fh) {
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = fh[i] + half * dfdt[i];
-        };
-        half_.apply(store, evolved, finish);
+        fields_.bind(store, evolved);  // the evaluation may have moved the arrays
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            for (const auto& f : fields_.fields())  // v among them
+                secondKick(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
+        });
         ratesCurrent = true;
     }
 
 private:
-    std::vector<Vector> vHalf_;
-    EvolvedCopies<D> half_;  ///< the evolved fields at the half step
+    EvolvedArrays<D> fields_;  ///< saved: the fields at the half step
 };
 
 ERA_REGISTER_DIMS(Integrator, LeapfrogIntegrator, "leapfrog")

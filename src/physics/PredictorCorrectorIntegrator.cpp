@@ -18,58 +18,86 @@
 
 namespace era {
 
+namespace {
+
+// The loops over flat ranges [begin, end) of Reals, on restrict pointers (no aliasing: vectorised)
+// and by-value constants.
+
+/// x0 = x, x = x0 + dt/2 v (v still v(n)).
+void predictPosition(Real* __restrict x, Real* __restrict x0, const Real* __restrict v, Index begin, Index end,
+                     Real half) {
+    for (Index k = begin; k < end; ++k) {
+        x0[k] = x[k];
+        x[k] = x0[k] + half * v[k];
+    }
+}
+
+/// f0 = f, f = f0 + dt/2 df/dt.
+void predict(Real* __restrict f, Real* __restrict f0, const Real* __restrict rate, Index begin, Index end,
+             Real half) {
+    for (Index k = begin; k < end; ++k) {
+        f0[k] = f[k];
+        f[k] = f0[k] + half * rate[k];
+    }
+}
+
+/// v = v0 + dt a*, x = x0 + dt/2 (v0 + v).
+void correctMotion(Real* __restrict x, const Real* __restrict x0, Real* __restrict v, const Real* __restrict v0,
+                   const Real* __restrict a, Index begin, Index end, Real dt, Real half) {
+    for (Index k = begin; k < end; ++k) {
+        v[k] = v0[k] + dt * a[k];
+        x[k] = x0[k] + half * (v0[k] + v[k]);
+    }
+}
+
+/// f = f0 + dt (df/dt)*.
+void correct(Real* __restrict f, const Real* __restrict f0, const Real* __restrict rate, Index begin, Index end,
+             Real dt) {
+    for (Index k = begin; k < end; ++k) f[k] = f0[k] + dt * rate[k];
+}
+
+}  // namespace
+
 template <int D>
 class PredictorCorrectorIntegrator final : public Integrator<D> {
 public:
-    using Vector = typename Dim<D>::Vector;
-
     explicit PredictorCorrectorIntegrator(const Dictionary&) {}
 
     bool leavesCurrentRates() const override { return false; }
 
+    /// Two fused passes over the particles, each one parallel region: keep the start and predict
+    /// the midpoint of every field, then correct every field from the midpoint's rates.
     void step(ParticleStore<D>& store, const EvolvedFields& evolved, double t, double dt,
               const std::function<void(double)>& evaluate, bool& ratesCurrent) override {
         if (!ratesCurrent) evaluate(t);
         const Index n = store.size();
         const Real half = 0.5 * dt;
-        auto& x = store.vector("x");
-        auto& v = store.vector("v");
-        const auto& a = store.vector("dvdt");
+        fields_.bind(store, evolved, true);
 
-        // Keep the start of the step, then predict the midpoint.
-        x0_ = x;
-        v0_ = v;
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            x[i] = x0_[i] + half * v0_[i];
-            v[i] = v0_[i] + half * a[i];
-        }
-        auto predict = [&](auto& f, const auto& dfdt, auto& f0) {
-            f0 = f;
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = f0[i] + half * dfdt[i];
-        };
-        start_.apply(store, evolved, predict);
+        // saved: the fields at the start of the step (v0 among them)
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            predictPosition(fields_.position(), fields_.positionSaved(), fields_.velocity().value, begin * D,
+                            end * D, half);
+            for (const auto& f : fields_.fields())  // v after x
+                predict(f.value, f.saved, f.rate, begin * f.width, end * f.width, half);
+        });
 
         evaluate(t + half);
 
-#pragma omp parallel for schedule(static)
-        for (Index i = 0; i < n; ++i) {
-            v[i] = v0_[i] + dt * a[i];
-            x[i] = x0_[i] + half * (v0_[i] + v[i]);
-        }
-        auto correct = [&](auto& f, const auto& dfdt, auto& f0) {
-#pragma omp parallel for schedule(static)
-            for (Index i = 0; i < n; ++i) f[i] = f0[i] + dt * dfdt[i];
-        };
-        start_.apply(store, evolved, correct);
+        fields_.bind(store, evolved, true);  // the evaluation may have moved the arrays
+        EvolvedArrays<D>::forEachBlock(n, [&](Index begin, Index end) {
+            const auto& v = fields_.velocity();
+            correctMotion(fields_.position(), fields_.positionSaved(), v.value, v.saved, v.rate, begin * D, end * D,
+                          dt, half);
+            for (const auto& f : fields_.others())
+                correct(f.value, f.saved, f.rate, begin * f.width, end * f.width, dt);
+        });
         // The rates in the store are those of the midpoint, not of the new state.
         ratesCurrent = false;
     }
 
 private:
-    std::vector<Vector> x0_, v0_;
-    EvolvedCopies<D> start_;  ///< the evolved fields at the start of the step
+    EvolvedArrays<D> fields_;  ///< saved: the fields at the start of the step
 };
 
 ERA_REGISTER_DIMS(Integrator, PredictorCorrectorIntegrator, "predictorCorrector")

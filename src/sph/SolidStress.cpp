@@ -1,12 +1,39 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/SolidStress.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "core/ThreadShare.hpp"
+#include "sph/TensilePart.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace era {
+
+namespace {
+
+/// cs = sqrt(c^2 + 4/3 G/rho), the longitudinal wave speed (a loop the compiler vectorises).
+void longitudinalSpeed(Real* __restrict c, const Real* __restrict rho, const Real* __restrict g, Index begin,
+                       Index end) {
+    for (Index i = begin; i < end; ++i) c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * g[i] / rho[i]);
+}
+
+/// R = -epsilon T(sigma) / rho^2, sigma = S - p I (TensilePart).
+template <class Tensor>
+void setArtificialStress(Tensor* __restrict R, const Tensor* __restrict S, const Real* __restrict p,
+                      const Real* __restrict rho, Real epsilon, Index begin, Index end) {
+    constexpr int D = Tensor::RowsAtCompileTime;
+    if (epsilon == 0) {
+        std::fill(R + begin, R + end, Tensor::Zero());
+        return;
+    }
+    for (Index i = begin; i < end; ++i) {
+        Tensor sigma = S[i];
+        sigma.diagonal().array() -= p[i];
+        R[i] = (-epsilon / (rho[i] * rho[i])) * tensilePart<D>(sigma);
+    }
+}
+
+}  // namespace
 
 template <int D>
 bool SolidStress<D>::declared(const Dictionary& materials) {
@@ -91,29 +118,22 @@ void SolidStress<D>::afterEquationOfState(ParticleStore<D>& store) const {
     Tensor* R = artificialStress_ ? store.tensor("artificialStress").data() : nullptr;
     const auto& e = store.scalar("e");
     shear_.resize(store.size());
-    for (std::size_t k = 0; k < store.sets().size(); ++k) {
-        const auto& set = store.sets()[k];
-        const Real epsilon = epsilon_[k];
-        strength_[k]->shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-#pragma omp parallel for schedule(static)
-        for (Index i = set.begin; i < set.end; ++i) {
-            if (damage && damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
-            c[i] = std::sqrt(c[i] * c[i] + (4.0 / 3.0) * shear_[i] / rho[i]);
-            if (!R) continue;
-            R[i].setZero();
-            if (epsilon == 0) continue;
-            const Tensor sigma = S[i] - p[i] * Tensor::Identity();
-            Eigen::SelfAdjointEigenSolver<Tensor> principal(sigma);
-            Tensor r = Tensor::Zero();
-            bool tension = false;
-            for (int a = 0; a < D; ++a)
-                if (principal.eigenvalues()[a] > 0) {
-                    r(a, a) = -epsilon * principal.eigenvalues()[a] / (rho[i] * rho[i]);
-                    tension = true;
-                }
-            if (tension) R[i] = principal.eigenvectors() * r * principal.eigenvectors().transpose();
+    // one parallel region; each thread takes its share of each set: G (the model's loop on the
+    // share where G varies), the failed particles' pressure, cs, R
+    forEachThread(store.size(), [&] {
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const auto [begin, end] = threadShare(store.sets()[k].begin, store.sets()[k].end);
+            const StrengthModel& model = *strength_[k];
+            if (model.shearModulusVaries())
+                model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+            else std::fill(shear_.begin() + begin, shear_.begin() + end, model.shearModulus());
+            if (damage)
+                for (Index i = begin; i < end; ++i)
+                    if (damage[i] >= 1) p[i] = std::max<Real>(p[i], 0);
+            longitudinalSpeed(c.data(), rho.data(), shear_.data(), begin, end);
+            if (R) setArtificialStress(R, S.data(), p.data(), rho.data(), epsilon_[k], begin, end);
         }
-    }
+    });
 }
 
 template <int D>
@@ -123,23 +143,8 @@ void SolidStress<D>::referenceKernel(const ParticleStore<D>& store, const std::v
     const auto& h = store.scalar("h");
     const Index n = store.size();
     out.resize(n);
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) out[i] = kernel.W(std::pow(pairMass[i] / rho[i], 1.0 / D), h[i]);
-}
-
-template <int D>
-void SolidStress<D>::rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const {
-    const Real g = shear_[i];
-    const Tensor strainRate = 0.5 * (L + L.transpose());
-    const Tensor spin = 0.5 * (L - L.transpose());
-    // out-of-plane normal strain rates: D_33 = hoop (r-z) or 0 (plane strain); 1D: D_22 = D_33 = 0
-    const Real trace = strainRate.trace() + hoop;
-    const Tensor deviator = strainRate - (trace / 3) * Tensor::Identity();
-    Real ss = deviator.squaredNorm();
-    if constexpr (D == 2) ss += (hoop - trace / 3) * (hoop - trace / 3);
-    if constexpr (D == 1) ss += 2 * (trace / 3) * (trace / 3);
-    epsDot = std::sqrt(2.0 / 3.0 * ss);
-    dSdt = 2 * g * deviator + spin * S - S * spin;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (Index i = 0; i < n; ++i) out[i] = kernel.W(spacing(pairMass[i] / rho[i]), h[i]);
 }
 
 template <int D>
@@ -156,43 +161,54 @@ void SolidStress<D>::endStep(ParticleStore<D>& store) const {
     const Index n = store.size();
     yield_.resize(n);
     dEpsP_.resize(n);
-    shear_.resize(n);
-    for (std::size_t k = 0; k < store.sets().size(); ++k) {
-        const auto& set = store.sets()[k];
-        strength_[k]->yieldStress(set.begin, set.end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
+    shear_.resize(n);  // G of a model whose G varies (the constant otherwise)
+    // one parallel region; each thread takes its share of each set in blocks that stay in cache:
+    // the model's sigma_y (and G) of the block, the return mapping, the damage, S_33
+    forEachThread(n, [&] {
+        for (std::size_t k = 0; k < store.sets().size(); ++k) {
+            const StrengthModel& model = *strength_[k];
+            const FailureModel& failure = *failureModel_[k];
+            const bool varies = model.shearModulusVaries();
+            const bool failing = damage && failure.active();
+            const Real g0 = model.shearModulus();
+            const auto [first, last] = threadShare(store.sets()[k].begin, store.sets()[k].end);
+            for (Index begin = first; begin < last; begin += cacheBlock) {
+                const Index end = std::min(last, begin + cacheBlock);
+                model.yieldStress(begin, end, epsP.data(), epsDot.data(), e.data(), rho.data(), p.data(),
                                   yield_.data());
-        strength_[k]->shearModulus(set.begin, set.end, rho.data(), p.data(), e.data(), shear_.data());
-#pragma omp parallel for schedule(static)
-        for (Index i = set.begin; i < set.end; ++i) {
-            const Real g = shear_[i];
-            dEpsP_[i] = 0;
-            if (g == 0 || (damage && damage[i] >= 1)) {
-                S[i].setZero();
-                vm[i] = 0;
-                continue;
-            }
-            const Real trial = vonMises(S[i]);
-            if (trial > yield_[i]) {
-                S[i] *= yield_[i] / trial;
-                dEpsP_[i] = (trial - yield_[i]) / (3 * g);
-                epsP[i] += dEpsP_[i];
-                vm[i] = yield_[i];
-            } else {
-                vm[i] = trial;
-            }
-        }
-        if (damage && failureModel_[k]->active()) {
-            failureModel_[k]->accumulate(set.begin, set.end, p.data(), vm.data(), dEpsP_.data(), epsDot.data(),
-                                         e.data(), damage);
-            for (Index i = set.begin; i < set.end; ++i)
-                if (damage[i] >= 1) {
-                    S[i].setZero();
-                    vm[i] = 0;
+                if (varies) model.shearModulus(begin, end, rho.data(), p.data(), e.data(), shear_.data());
+                for (Index i = begin; i < end; ++i) {
+                    const Real g = varies ? shear_[i] : g0;
+                    dEpsP_[i] = 0;
+                    if (g == 0 || (damage && damage[i] >= 1)) {
+                        S[i].setZero();
+                        vm[i] = 0;
+                        continue;
+                    }
+                    const Real trial = vonMises(S[i]);
+                    if (trial > yield_[i]) {
+                        S[i] *= yield_[i] / trial;
+                        dEpsP_[i] = (trial - yield_[i]) / (3 * g);
+                        epsP[i] += dEpsP_[i];
+                        vm[i] = yield_[i];
+                    } else {
+                        vm[i] = trial;
+                    }
                 }
+                if (failing) {
+                    failure.accumulate(begin, end, p.data(), vm.data(), dEpsP_.data(), epsDot.data(), e.data(),
+                                       damage);
+                    for (Index i = begin; i < end; ++i)
+                        if (damage[i] >= 1) {
+                            S[i].setZero();
+                            vm[i] = 0;
+                        }
+                }
+                if (outOfPlaneStress)
+                    for (Index i = begin; i < end; ++i) outOfPlaneStress[i] = outOfPlane(S[i]);
+            }
         }
-        if (outOfPlaneStress)
-            for (Index i = set.begin; i < set.end; ++i) outOfPlaneStress[i] = outOfPlane(S[i]);
-    }
+    });
 }
 
 template class SolidStress<1>;

@@ -22,8 +22,9 @@
 ///   Time step: the sound speed cs becomes the longitudinal wave speed sqrt(c^2 + 4/3 G/rho).
 ///   Artificial stress (Monaghan 2000, J. Comput. Phys. 159:290; Gray, Monaghan & Swift 2001):
 ///   in the principal frame of sigma, R_a = -epsilon sigma_a / rho^2 where sigma_a > 0 (tension),
-///   0 otherwise; the pair force gains f_ij^n (R_i + R_j), f_ij = W_ij / W(dp), dp the particle
-///   spacing (m/rho)^(1/D).
+///   0 otherwise (R = -epsilon T(sigma) / rho^2, T the closed-form tensile part of TensilePart);
+///   the pair force gains f_ij^n (R_i + R_j), f_ij = W_ij / W(dp), dp the particle spacing
+///   (m/rho)^(1/D).
 ///
 /// Usage (constant/materialProperties)
 ///   rubber
@@ -40,6 +41,7 @@
 #include "particles/ParticleStore.hpp"
 #include "particles/EvolvedFields.hpp"
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -73,8 +75,21 @@ public:
 
     /// Stress rate and equivalent strain rate of particle i from its velocity gradient L (corrected
     /// or not), and the hoop strain rate `hoop` (r-z: v_r/r; 0 otherwise), with the shear modulus
-    /// of its state at the last afterEquationOfState.
-    void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt, Real& epsDot) const;
+    /// of its state at the last afterEquationOfState. Inline: the pair passes call it per particle.
+    [[gnu::always_inline]] void rates(Index i, const Tensor& L, Real hoop, const Tensor& S, Tensor& dSdt,
+                                      Real& epsDot) const {
+        const Real g = shear_[i];
+        const Tensor strainRate = 0.5 * (L + L.transpose());
+        const Tensor spin = 0.5 * (L - L.transpose());
+        // out-of-plane normal strain rates: D_33 = hoop (r-z) or 0 (plane strain); 1D: D_22 = D_33 = 0
+        const Real trace = strainRate.trace() + hoop;
+        const Tensor deviator = strainRate - (trace / 3) * Tensor::Identity();
+        Real ss = deviator.squaredNorm();
+        if constexpr (D == 2) ss += (hoop - trace / 3) * (hoop - trace / 3);
+        if constexpr (D == 1) ss += 2 * (trace / 3) * (trace / 3);
+        epsDot = std::sqrt(2.0 / 3.0 * ss);
+        dSdt = 2 * g * deviator + spin * S - S * spin;
+    }
 
     /// The plastic return mapping and damage of the advanced state.
     void endStep(ParticleStore<D>& store) const;
@@ -85,6 +100,17 @@ public:
     static Real outOfPlane(const Tensor& S);
 
 private:
+    /// The particle spacing V^(1/D) of a volume (area, length) V: sqrt and cbrt, not std::pow.
+    static Real spacing(Real volume) {
+        if constexpr (D == 1) return volume;
+        else if constexpr (D == 2) return std::sqrt(volume);
+        else return std::cbrt(volume);
+    }
+
+    /// Particles of endStep's blocks: the block's sigma_y, G and plastic strain increments stay in
+    /// the first-level cache between the model's loop and the return mapping.
+    static constexpr Index cacheBlock = 256;
+
     const Dictionary& materials_;
     bool axisymmetric_;
     bool artificialStress_ = false;
