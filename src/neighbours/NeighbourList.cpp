@@ -266,6 +266,7 @@ void NeighbourList<D>::build(const std::vector<Vector>& x, const std::vector<Rea
     saveBuildState(x, h);
     built_ = true;
     ++builds_;
+    ++revision_;
 }
 
 template <int D>
@@ -445,6 +446,49 @@ void NeighbourList<D>::listNeighbours(Index i, const Vector& xi, Real hi, const 
     offsets_[i + 1] = static_cast<Index>(kept.listed);
     supportCounts_[i] = static_cast<Index>(kept.withinSupport);
     listStart_[i] = (static_cast<std::uint64_t>(thread) << threadShift) | start;
+}
+
+template <int D>
+void NeighbourList<D>::removeParticles(const std::vector<char>& removed) {
+    const Index n = nParticles();
+    ++revision_;
+    if (!built_ || static_cast<Index>(removed.size()) != n || nOwned_ != n) {
+        built_ = false;
+        return;
+    }
+    // the new index of each remaining particle (an increasing map: each list stays sorted)
+    std::vector<NeighbourIndex> renumbered(static_cast<std::size_t>(n));
+    Index kept = 0;
+    for (Index i = 0; i < n; ++i) renumbered[i] = static_cast<NeighbourIndex>(removed[i] ? n : kept++);
+    std::vector<Index> offsets(static_cast<std::size_t>(kept) + 1, 0);
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+    for (Index i = 0; i < n; ++i) {
+        if (removed[i]) continue;
+        Index count = 0;
+        for (Index k = offsets_[i]; k < offsets_[i + 1]; ++k) count += removed[neighbours_[k]] ? 0 : 1;
+        offsets[renumbered[i] + 1] = count;
+    }
+    for (Index i = 0; i < kept; ++i) offsets[i + 1] += offsets[i];
+    std::vector<NeighbourIndex> neighbours(static_cast<std::size_t>(offsets[kept]));
+#pragma omp parallel for schedule(static) if (n >= parallelMinimum)
+    for (Index i = 0; i < n; ++i) {
+        if (removed[i]) continue;
+        Index at = offsets[renumbered[i]];
+        for (Index k = offsets_[i]; k < offsets_[i + 1]; ++k)
+            if (!removed[neighbours_[k]]) neighbours[at++] = renumbered[neighbours_[k]];
+    }
+    auto compact = [&](auto& values) {
+        Index at = 0;
+        for (Index i = 0; i < n; ++i)
+            if (!removed[i]) values[at++] = values[i];
+        values.resize(static_cast<std::size_t>(kept));
+    };
+    compact(x0_);
+    compact(h0_);
+    if (static_cast<Index>(supportCounts_.size()) == n) compact(supportCounts_);  // as at the build
+    offsets_ = std::move(offsets);
+    neighbours_ = std::move(neighbours);
+    nOwned_ = kept;
 }
 
 template <int D>

@@ -117,6 +117,16 @@ public:
     /// not finite, or before any build.
     bool needsRebuild(const std::vector<Vector>& x, const std::vector<Real>& h) const;
 
+    /// Drop the particles flagged in `removed` (one flag per particle of the last build, the
+    /// store's removal: the others keep their order) from the lists, the others renumbered:
+    /// every pair of two remaining particles stays listed, with the same reuse criterion, so the
+    /// list serves until needsRebuild() says otherwise, where a rebuild would cost a search. A
+    /// list with ghosts (their lists follow the owned particles) is marked for a rebuild instead.
+    void removeParticles(const std::vector<char>& removed);
+    /// Changes with every build and every removal: a list derived from this one (the lanes'
+    /// cluster pairs) is current while revision() is the one it was derived at.
+    std::size_t revision() const { return revision_; }
+
     /// CSR: neighbours of i are neighbours()[offsets()[i] .. offsets()[i+1]).
     const std::vector<Index>& offsets() const { return offsets_; }
     const std::vector<NeighbourIndex>& neighbours() const { return neighbours_; }
@@ -177,6 +187,7 @@ private:
     Real cellSize_ = 0;
     bool built_ = false;
     std::size_t builds_ = 0;
+    std::size_t revision_ = 0;
     std::size_t distanceTests_ = 0;
     std::vector<Index> offsets_ = std::vector<Index>(1, 0);
     std::vector<Index> supportCounts_;

@@ -58,6 +58,7 @@ Index DomainBox<D>::apply(ParticleStore<D>& store) {
         if (inSet > 0) removedBySet_[s.name] += inSet, pending_[s.name] += inSet;
     }
     store.remove(outside);
+    removed_ = std::move(outside);
     return count;
 }
 

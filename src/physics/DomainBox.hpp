@@ -38,6 +38,8 @@ public:
 
     /// Remove the particles outside the box. Returns how many.
     Index apply(ParticleStore<D>& store);
+    /// The flags of the last apply() that removed particles (one per particle before it).
+    const std::vector<char>& removed() const { return removed_; }
 
     /// The removals since the last report, as a log line (empty when none), counted by set:
     /// "Domain box: removed 12 particles since time 1e-05 (step 42): liner 2 (7 so far) ...".
@@ -57,6 +59,7 @@ private:
     bool active_ = false;
     Vector min_ = Vector::Zero(), max_ = Vector::Zero();
     std::map<std::string, long long> removedBySet_;
+    std::vector<char> removed_;
     std::map<std::string, long long> pending_;  ///< removed since the last report
     std::string pendingSince_;                  ///< the time of the first removal since then
     long long pendingStep_ = 0;

@@ -232,6 +232,7 @@ public:
     /// Re-sort and rebuild as the pair context decides (a restarted run re-sorts at the same
     /// steps as an uninterrupted one: the order of every sum is the same, the restart exact).
     void beginStep(ParticleStore<D>& store, long long stepIndex) override { context_.beginStep(store, stepIndex); }
+    void particlesRemoved(const std::vector<char>& removed) override { context_.particlesRemoved(removed); }
 
     void run(Stage stage, ParticleStore<D>& store, double) override {
         switch (stage) {

@@ -86,6 +86,9 @@ public:
     /// After each step, outside the integrator: updates that act on the advanced state as a whole
     /// (the plastic return mapping and damage of the solids) rather than through a rate.
     virtual void endStep(ParticleStore<D>& /*store*/, double /*dt*/) {}
+    /// The particles flagged in `removed` (one flag per particle before the removal) have just
+    /// left the store (the domain box); the others keep their order.
+    virtual void particlesRemoved(const std::vector<char>& /*removed*/) {}
     /// The stages this package takes part in.
     virtual std::vector<Stage> stages() const = 0;
     /// Contribute to `stage` at time t (rate fields are summed into).

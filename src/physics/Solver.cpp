@@ -395,10 +395,17 @@ void Solver<D>::report() {
 }
 
 template <int D>
+bool Solver<D>::removeOutsideDomain() {
+    if (domain_.apply(store_) == 0) return false;
+    for (auto& p : packages_) p->particlesRemoved(domain_.removed());
+    return true;
+}
+
+template <int D>
 int Solver<D>::run() {
     installStopHandlers();
     checkStartState();
-    if (domain_.apply(store_) > 0) stateComplete_ = false;
+    if (removeOutsideDomain()) stateComplete_ = false;
     if (const std::string removed = domain_.report(time_.name(), time_.index()); !removed.empty()) log_ << removed << "\n";
     // The state at the start must be complete (pressure, sound speed, rates) before the first
     // time-step vote and the first function-object sample.
@@ -437,7 +444,7 @@ int Solver<D>::run() {
         if (printing) log_ << "Time = " << time_.name() << "\n\n";
 
         // a removal changes the neighbours of the particles left: their rates are evaluated again
-        if (domain_.apply(store_) > 0) ratesCurrent_ = false;
+        if (removeOutsideDomain()) ratesCurrent_ = false;
         for (auto& p : packages_) p->beginStep(store_, time_.index());
         const auto start = std::chrono::steady_clock::now();
         integrator_->step(store_, evolved_, t0, dt, [this](double t) { evaluate(t); }, ratesCurrent_);

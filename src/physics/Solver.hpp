@@ -88,6 +88,8 @@ public:
 
 private:
     void evaluate(double t);
+    /// The domain box's removal, told to the packages; true when a particle was removed.
+    bool removeOutsideDomain();
     double stableDeltaT() const;
     /// Stop with a diagnosis if the state after a step is unstable (findInstability).
     void checkState() const;

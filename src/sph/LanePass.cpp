@@ -9,9 +9,9 @@ namespace era {
 
 template <int D>
 void LanePass<D>::refresh(const NeighbourList<D>& list, Index nOwned, Index nAll) {
-    if (builtAt_ == list.builds() && list_.nOwned == nOwned && list_.nAll == nAll && !list_.offsets.empty()) return;
+    if (builtAt_ == list.revision() && list_.nOwned == nOwned && list_.nAll == nAll && !list_.offsets.empty()) return;
     deriveClusterPairs(list, nOwned, nAll, list_);
-    builtAt_ = list.builds();
+    builtAt_ = list.revision();
     pruned_ = false;
 }
 

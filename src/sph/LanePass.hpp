@@ -83,7 +83,7 @@ private:
     LaneSetup prepare(const Kernel<D>& kernel, const Vector* x, const Real* h, const Real* m);
     LaneFields laneFields() const;
 
-    std::size_t builtAt_ = 0;  ///< the particle list's build count the cluster list is of
+    std::size_t builtAt_ = 0;  ///< the particle list's revision the cluster list is of
     bool pruned_ = false;      ///< the prune holds for the packed positions and h
     ClusterPairList list_;
     PackedFields<D> packed_;

@@ -72,6 +72,11 @@ public:
     void beginStep(ParticleStore<D>& store, long long stepIndex);
     /// The neighbours stage: rebuild the list when the skin no longer covers the motion.
     void refreshNeighbours(ParticleStore<D>& store);
+    /// The store removed the flagged particles (the domain box): the list drops them and serves
+    /// on (NeighbourList::removeParticles; with ghosts the next step rebuilds it).
+    void particlesRemoved(const std::vector<char>& removed) {
+        if (!ghosts_.active()) list_.removeParticles(removed);
+    }
     /// Choose the ghosts, build the list over the owned particles and the ghosts, watch the counts.
     void buildNeighbours(ParticleStore<D>& store);
 

@@ -723,3 +723,45 @@ TYPED_TEST(NeighbourListTest, badInputIsAnErrorNamingTheProblem) {
 }
 
 }  // namespace
+
+// Removing particles (the domain box) renumbers the remaining ones in the lists: the result is
+// the list a build over the remaining particles gives (their positions unchanged), and the
+// reuse criterion still holds; a list with ghosts asks for a rebuild instead.
+TYPED_TEST(NeighbourListTest, removedParticlesLeaveTheListABuildOfTheRestGives) {
+    constexpr int D = TestFixture::D;
+    std::mt19937_64 rng(29 + D);
+    const Index n = 1200;
+    const auto x = uniformPoints<D>(n, rng);
+    std::vector<Real> h(n);
+    std::uniform_real_distribution<Real> factor(1, 3);
+    for (Real& hi : h) hi = TestFixture::hFor(20, n) * factor(rng);
+    std::vector<char> removed(n, 0);
+    std::bernoulli_distribution drop(0.1);
+    for (char& r : removed) r = drop(rng) ? 1 : 0;
+    removed[0] = removed[n - 1] = 1;
+
+    NeighbourList<D> list;
+    list.build(x, h, TestFixture::support, n);
+    const std::size_t revision = list.revision();
+    list.removeParticles(removed);
+    EXPECT_GT(list.revision(), revision);
+    Points<D> xKept;
+    std::vector<Real> hKept;
+    for (Index i = 0; i < n; ++i)
+        if (!removed[i]) xKept.push_back(x[i]), hKept.push_back(h[i]);
+    const Index kept = static_cast<Index>(xKept.size());
+    NeighbourList<D> rebuilt;
+    rebuilt.build(xKept, hKept, TestFixture::support, kept);
+    ASSERT_EQ(list.nOwned(), kept);
+    ASSERT_EQ(list.nParticles(), kept);
+    EXPECT_EQ(list.offsets(), rebuilt.offsets());
+    EXPECT_EQ(list.neighbours(), rebuilt.neighbours());
+    EXPECT_FALSE(list.needsRebuild(xKept, hKept));
+    EXPECT_EQ(list.builds(), 1u) << "a removal is not a build";
+
+    // ghosts: their lists follow the owned particles, so the list asks to be built again
+    NeighbourList<D> withGhosts;
+    withGhosts.build(x, h, TestFixture::support, n - 100);
+    withGhosts.removeParticles(removed);
+    EXPECT_TRUE(withGhosts.needsRebuild(xKept, hKept));
+}
