@@ -1,40 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sph/ForcesStage.hpp"
 
+#include "sph/KernelMoment.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace era {
-
-namespace {
-
-/// M_i = sum_j V_j (x_j - x_i) (grad_i W_ij)^T of the pair-mean gradient (ForcesStage.hpp),
-/// each pair once; the corrections C_i = M_i^-T into `out`.
-template <int D>
-struct KernelMomentBody {
-    using Tensor = typename Dim<D>::Tensor;
-    const Real* mass;
-    const Real* rho;
-    Tensor* out;
-    struct Sums {
-        Tensor moment = Tensor::Zero();
-    };
-    struct Own {};
-    static void merge(Sums& into, const Sums& from) { into.moment += from.moment; }
-    Own own(Index) const { return {}; }
-    void pair(const PairGeometry<D>& g, Index i, Index j, const Own&, Sums& toI, Sums& toJ) const {
-        const Tensor lattice = g.xij * g.gradW.transpose();
-        toI.moment -= (mass[j] / rho[j]) * lattice;
-        toJ.moment -= (mass[i] / rho[i]) * lattice;
-    }
-    void finish(Index i, const Own&, const Sums& sums) const {
-        out[i] = std::abs(sums.moment.determinant()) > 0.25 ? Tensor(sums.moment.inverse().transpose())
-                                                             : Tensor(Tensor::Identity());
-    }
-};
-
-}  // namespace
 
 template <int D>
 bool ForcesStage<D>::lanesCover(const PairContext<D>& context, const Kernel<D>& kernel,
@@ -109,7 +82,8 @@ void ForcesStage<D>::run(PairContext<D>& context, const Kernel<D>& kernel, Parti
     }
     if (views.divergence == StressDivergence::correctedDivergence) {
         correctionOwned_.resize(n);
-        runPairPass(space, kernel, KernelMomentBody<D>{mu.data(), rho.data(), correctionOwned_.data()});
+        runPairPass(space, kernel,
+                    KernelMomentBody<D>{mu.data(), rho.data(), correctionOwned_.data(), 0.25, Tensor::Identity()});
         views.correction = context.extendTensors(correctionOwned_, correctionAll_, n).data();
     }
     views.a = store.vector("dvdt").data();

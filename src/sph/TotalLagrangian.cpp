@@ -2,6 +2,7 @@
 #include "sph/TotalLagrangian.hpp"
 
 #include "sph/ArtificialViscosity.hpp"
+#include "sph/KernelMoment.hpp"
 #include "sph/MonaghanGingold.hpp"
 #include "sph/PairPass.hpp"
 
@@ -18,37 +19,6 @@ void TotalLagrangian<D>::registerFields(ParticleStore<D>& store) const {
 }
 
 namespace {
-
-/// The moment of the reference lattice, M_i = sum_j V0_j (X_j - X_i) (grad_X W_ij)^T, and its
-/// correction C0_i = M_i^-T (zero where the neighbours do not span the space: unbonded).
-template <int D>
-struct ReferenceMomentBody {
-    using Tensor = typename Dim<D>::Tensor;
-    const Real* m;
-    const Real* rhoRef;
-    Tensor* correction;
-
-    struct Sums {
-        Tensor moment = Tensor::Zero();
-    };
-    struct Own {
-        Real volume;
-    };
-    static void merge(Sums& into, const Sums& from) { into.moment += from.moment; }
-    Own own(Index i) const { return {m[i] / rhoRef[i]}; }
-    void pair(const PairGeometry<D>& g, Index, Index j, const Own& self, Sums& toI, Sums& toJ) const {
-        if (!(g.r2 > 0)) return;
-        const Tensor lattice = g.xij * g.gradW.transpose();
-        toI.moment -= (m[j] / rhoRef[j]) * lattice;
-        toJ.moment -= self.volume * lattice;
-    }
-    void finish(Index i, const Own&, const Sums& sums) const {
-        // F = I in the reference, corners included (a corner's det M is about 0.14); a particle
-        // without the neighbours to span the space (det M ~ 0) is unbonded, F = I
-        correction[i] = std::abs(sums.moment.determinant()) > 1e-6 ? Tensor(sums.moment.inverse().transpose())
-                                                                   : Tensor::Zero();
-    }
-};
 
 /// F_i = sum_j V0_j (x_j - x_i) (C0_i grad_X W_ij)^T (the identity where unbonded) and
 /// rho_i = rhoRef_i / det F_i where det F_i > 0 (the caller stops the run on an inverted F).
@@ -219,8 +189,10 @@ void TotalLagrangian<D>::initialise(ParticleStore<D>& store, const Dictionary& m
     const auto& m = store.scalar("m");
     referenceList_.build(xRef, h, kernel_.support(), n);
     referenceCorrection_.resize(n);
+    // C0 of the reference lattice; F = I there, corners included (a corner's det M is about
+    // 0.14); a particle without the neighbours to span the space (det M ~ 0) is unbonded, C0 = 0
     runPairPass(referenceSpace(store), kernel_,
-                ReferenceMomentBody<D>{m.data(), rhoRef.data(), referenceCorrection_.data()});
+                KernelMomentBody<D>{m.data(), rhoRef.data(), referenceCorrection_.data(), 1e-6, Tensor::Zero()});
     deformation_.assign(n, Tensor::Identity());
 }
 
